@@ -1,0 +1,24 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+
+#ifndef CGAL_ANISOTROPIC_GEODESIC_H
+#define CGAL_ANISOTROPIC_GEODESIC_H
+
+/// \file Anisotropic_geodesic.h
+/// Convenience header: includes every public header of the package.
+
+#include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
+#include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Grid_stencil.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Metric/Constant_tensor_field.h>
+#include <CGAL/Anisotropic_geodesic/Metric/Tensor_field_from_functor.h>
+#include <CGAL/Anisotropic_geodesic/Solver/Fim_options.h>
+#include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
+#include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
+#include <CGAL/Anisotropic_geodesic/compute_anisotropic_geodesic_distances.h>
+
+#endif // CGAL_ANISOTROPIC_GEODESIC_H

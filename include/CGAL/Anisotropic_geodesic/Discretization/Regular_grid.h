@@ -1,0 +1,492 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+
+#ifndef CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_REGULAR_GRID_H
+#define CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_REGULAR_GRID_H
+
+#include <CGAL/Anisotropic_geodesic/Errors.h>
+
+#include <CGAL/assertions.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_geodesic {
+
+/*!
+\ingroup PkgAnisotropicGeodesicDiscretizations
+
+\brief A regular grid of dimension `D` (2 or 3) with per-axis spacing and optionally
+periodic axes, possibly restricted to a sparse subset of its nodes (a narrow band).
+
+Node `(i_0, ..., i_{D-1})` sits at `origin + (i_0 h_0, ..., i_{D-1} h_{D-1})`. A periodic
+axis of `n` nodes has period `n h`: node `n - 1` is followed by node `0`, and no seam node is
+duplicated.
+
+Storage is organised in *blocks*: square (2D, 16 x 16) or cubic (3D, 8 x 8 x 8) bricks of
+nodes. Only bricks that hold at least one node are allocated, so memory is proportional to
+the number of nodes used (plus one 32-bit entry per brick of the bounding grid), and a
+thin band inside a large bounding grid stays small. Node indices are *slots*: block
+`b` owns slots `[b * block_size, (b + 1) * block_size)`; slots of a brick that lie outside
+the grid or outside the node subset are not nodes (`is_node()` is false). The blocks are
+also the unit of work of the block-based Fast Iterative Method.
+
+\tparam Traits a model of `AnisotropicGeodesicTraits`
+\tparam D the dimension, 2 or 3
+
+\cgalModels `FimDiscretization`
+*/
+template <class Traits, int D>
+class Regular_grid
+{
+  static_assert(D == 2 || D == 3, "Regular_grid: D must be 2 or 3");
+
+public:
+  /// \name Types
+  /// @{
+  /// The number type.
+  typedef typename Traits::FT FT;
+  /// Index of a node slot.
+  typedef std::uint32_t Node_index;
+  /// Integer grid coordinates `(i, j)` or `(i, j, k)`.
+  typedef std::array<int, D> Grid_index;
+  /// Integer offset between grid nodes.
+  typedef std::array<int, D> Offset;
+  /// Point coordinates in the grid's space.
+  typedef Eigen::Matrix<FT, D, 1> Coordinates;
+  /// @}
+
+  /// The dimension of the grid.
+  static constexpr int dimension = D;
+  /// log2 of the side of a block.
+  static constexpr int block_bits = (D == 2) ? 4 : 3;
+  /// The number of nodes along each side of a block.
+  static constexpr int block_side = 1 << block_bits;
+  /// The number of slots in a block.
+  static constexpr std::size_t block_size = std::size_t(1) << (D * block_bits);
+  /// The index returned for a missing node.
+  static constexpr Node_index null_node = (std::numeric_limits<Node_index>::max)();
+
+  /// \name Creation
+  /// @{
+
+  /*!
+  Creates the full grid of `sizes[a]` nodes along axis `a`, spaced by `spacing[a]`,
+  whose node `(0, ..., 0)` is at `origin`.
+
+  \throws Invalid_input if a size is below 2 (below 3 on a periodic axis), a spacing is not
+  finite and positive, an origin coordinate is not finite, or the grid is too large for
+  32-bit node indices.
+  */
+  Regular_grid(const Grid_index& sizes, const std::array<FT, D>& spacing,
+               const Coordinates& origin,
+               const std::array<bool, D>& periodic = std::array<bool, D>())
+  {
+    init(sizes, spacing, origin, periodic, [](const Grid_index&) { return true; });
+  }
+
+  /*!
+  Creates the grid restricted to the nodes `idx` for which `keep(idx)` is `true`.
+  `keep` is called once per node of the bounding grid, brick by brick; bricks without a kept
+  node are not allocated.
+
+  \tparam Keep a predicate `bool(const Grid_index&)`
+  \throws Invalid_input as the full-grid constructor, and if no node is kept.
+  */
+  template <class Keep>
+  Regular_grid(const Grid_index& sizes, const std::array<FT, D>& spacing,
+               const Coordinates& origin, const std::array<bool, D>& periodic, Keep keep)
+  {
+    init(sizes, spacing, origin, periodic, keep);
+    if(number_of_nodes_ == 0)
+      throw Invalid_input("Regular_grid: the node subset is empty (no node kept)");
+  }
+  /// @}
+
+  /// \name Access
+  /// @{
+  /// The number of nodes along each axis of the bounding grid.
+  const Grid_index& sizes() const { return sizes_; }
+  /// The spacing along each axis.
+  const std::array<FT, D>& spacing() const { return spacing_; }
+  /// The coordinates of node `(0, ..., 0)`.
+  const Coordinates& origin() const { return origin_; }
+  /// Whether axis `a` is periodic.
+  bool is_periodic(int a) const { return periodic_[a]; }
+  /// The period of axis `a` (`sizes()[a] * spacing()[a]`); meaningful on periodic axes.
+  FT period(int a) const { return FT(sizes_[a]) * spacing_[a]; }
+
+  /// The number of nodes (slots that are nodes).
+  std::size_t number_of_nodes() const { return number_of_nodes_; }
+  /// The number of slots: node indices are below this bound.
+  std::size_t number_of_slots() const { return present_.size(); }
+  /// Whether slot `n` is a node.
+  bool is_node(Node_index n) const { return n < present_.size() && present_[n] != 0; }
+
+  /// The number of allocated blocks.
+  std::size_t number_of_blocks() const { return brick_origin_.size(); }
+  /// The block that owns slot `n`.
+  static std::size_t block_of(Node_index n) { return std::size_t(n) >> (D * block_bits); }
+
+  /// The grid coordinates of slot `n`.
+  Grid_index grid_index(Node_index n) const
+  {
+    CGAL_precondition(n < present_.size());
+    const Grid_index& o = brick_origin_[block_of(n)];
+    std::size_t local = std::size_t(n) & (block_size - 1);
+    Grid_index r;
+    for(int a = 0; a < D; ++a)
+      r[a] = o[a] + int((local >> (a * block_bits)) & (block_side - 1));
+    return r;
+  }
+
+  /// The position of slot `n` inside its block, per axis, in `[0, block_side)`.
+  static Grid_index local_index(Node_index n)
+  {
+    std::size_t local = std::size_t(n) & (block_size - 1);
+    Grid_index r;
+    for(int a = 0; a < D; ++a)
+      r[a] = int((local >> (a * block_bits)) & (block_side - 1));
+    return r;
+  }
+
+  /// The slot increment of a move by `o` that stays inside one block.
+  static std::ptrdiff_t in_block_delta(const Offset& o)
+  {
+    std::ptrdiff_t d = 0;
+    for(int a = 0; a < D; ++a)
+      d += std::ptrdiff_t(o[a]) << (a * block_bits);
+    return d;
+  }
+
+  /// The node at grid coordinates `idx`, or `null_node` if `idx` is outside the grid or not
+  /// a node. Periodic axes are *not* wrapped here (see `neighbor()`).
+  Node_index node(const Grid_index& idx) const
+  {
+    for(int a = 0; a < D; ++a)
+      if(idx[a] < 0 || idx[a] >= sizes_[a])
+        return null_node;
+    return slot_of(idx);
+  }
+
+  /// The node at `grid_index(n) + o`, wrapped on periodic axes, or `null_node` if that falls
+  /// outside the grid or on a slot that is not a node.
+  Node_index neighbor(Node_index n, const Offset& o) const
+  {
+    Grid_index idx = grid_index(n);
+    for(int a = 0; a < D; ++a) {
+      int v = idx[a] + o[a];
+      if(v < 0 || v >= sizes_[a]) {
+        if(!periodic_[a])
+          return null_node;
+        v %= sizes_[a];
+        if(v < 0)
+          v += sizes_[a];
+      }
+      idx[a] = v;
+    }
+    return slot_of(idx);
+  }
+
+  /// The coordinates of slot `n`.
+  Coordinates coordinates(Node_index n) const { return coordinates(grid_index(n)); }
+
+  /// The coordinates of grid index `idx` (not wrapped).
+  Coordinates coordinates(const Grid_index& idx) const
+  {
+    Coordinates x;
+    for(int a = 0; a < D; ++a)
+      x[a] = origin_[a] + FT(idx[a]) * spacing_[a];
+    return x;
+  }
+
+  /// A human-readable description of node `n` for error messages: its grid index and position.
+  std::string describe(Node_index n) const
+  {
+    std::ostringstream s;
+    s.precision(17);
+    Grid_index idx = grid_index(n);
+    Coordinates x = coordinates(idx);
+    s << "node (";
+    for(int a = 0; a < D; ++a) s << (a ? ", " : "") << idx[a];
+    s << ") at (";
+    for(int a = 0; a < D; ++a) s << (a ? ", " : "") << CGAL::to_double(x[a]);
+    s << ")";
+    return s.str();
+  }
+
+  /*!
+  Whether `p` lies in the grid's domain: within `[origin_a, origin_a + (sizes_a - 1) h_a]` on a
+  non-periodic axis (any value on a periodic one). Not-a-number coordinates are outside.
+  */
+  bool contains(const Coordinates& p) const
+  {
+    for(int a = 0; a < D; ++a) {
+      if(!(std::isfinite(CGAL::to_double(p[a]))))
+        return false;
+      if(!periodic_[a]) {
+        FT t = (p[a] - origin_[a]) / spacing_[a];
+        if(t < FT(0) || t > FT(sizes_[a] - 1))
+          return false;
+      }
+    }
+    return true;
+  }
+
+  /*!
+  Multilinear interpolation stencil at `p`: writes the `2^D` corners of the cell that contains
+  `p` to `nodes` (`null_node` for corners that are not nodes), their weights to `weights` and
+  the gradients of the weights (with respect to `p`) to `gradients`. Returns the number of
+  corners, `2^D`, or 0 if `p` is outside the domain.
+  */
+  int interpolation_stencil(const Coordinates& p, Node_index* nodes, FT* weights,
+                            Coordinates* gradients) const
+  {
+    if(!contains(p))
+      return 0;
+    Grid_index base;
+    FT t[D];
+    for(int a = 0; a < D; ++a) {
+      FT u = (p[a] - origin_[a]) / spacing_[a];
+      if(periodic_[a]) {
+        FT per = FT(sizes_[a]);
+        u = u - per * FT(std::floor(CGAL::to_double(u / per)));
+        int i = int(std::floor(CGAL::to_double(u)));
+        if(i >= sizes_[a]) i = sizes_[a] - 1;
+        if(i < 0) i = 0;
+        base[a] = i;
+        t[a] = u - FT(i);
+      } else {
+        int i = int(std::floor(CGAL::to_double(u)));
+        if(i > sizes_[a] - 2) i = sizes_[a] - 2;
+        if(i < 0) i = 0;
+        base[a] = i;
+        t[a] = u - FT(i);
+      }
+    }
+    const int corners = 1 << D;
+    for(int c = 0; c < corners; ++c) {
+      Grid_index idx;
+      FT w(1);
+      Coordinates g;
+      for(int a = 0; a < D; ++a) {
+        int bit = (c >> a) & 1;
+        idx[a] = base[a] + bit;
+        if(periodic_[a] && idx[a] >= sizes_[a]) idx[a] -= sizes_[a];
+        w *= bit ? t[a] : FT(1) - t[a];
+      }
+      for(int a = 0; a < D; ++a) {
+        FT ga(1);
+        for(int b = 0; b < D; ++b) {
+          int bit = (c >> b) & 1;
+          if(b == a) ga *= (bit ? FT(1) : FT(-1)) / spacing_[a];
+          else ga *= bit ? t[b] : FT(1) - t[b];
+        }
+        g[a] = ga;
+      }
+      nodes[c] = node(idx);
+      weights[c] = w;
+      gradients[c] = g;
+    }
+    return corners;
+  }
+  /*!
+  The displacement `x_n - p` from point `p` to node `n`, taking on every periodic axis the
+  shortest of its images.
+  */
+  Coordinates displacement(const Coordinates& p, Node_index n) const
+  {
+    Coordinates d = coordinates(n) - p;
+    for(int a = 0; a < D; ++a)
+      if(periodic_[a]) {
+        const FT per = period(a);
+        d[a] -= per * FT(std::floor(CGAL::to_double(d[a] / per) + 0.5));
+      }
+    return d;
+  }
+
+  /*!
+  Calls `f(n, d)` for every node `n` near the point `p`, with `d` the displacement `x_n - p`
+  (shortest image on periodic axes): the corners of the cell that contains `p` and every node
+  within Euclidean distance `radius` of `p`. Each node is visited once. The solver
+  initialises these nodes of a point source with the exact distance of the metric frozen at
+  the source.
+  \pre `contains(p)`
+  */
+  template <class F>
+  void for_each_node_near(const Coordinates& p, FT radius, F f) const
+  {
+    CGAL_precondition(contains(p));
+    std::vector<Node_index> seen;
+    Node_index corners[1 << D];
+    FT w[1 << D];
+    Coordinates gw[1 << D];
+    const int nc = interpolation_stencil(p, corners, w, gw);
+    for(int c = 0; c < nc; ++c)
+      if(corners[c] != null_node && std::find(seen.begin(), seen.end(), corners[c]) == seen.end()) {
+        seen.push_back(corners[c]);
+        f(corners[c], displacement(p, corners[c]));
+      }
+    if(!(radius > FT(0)))
+      return;
+    Grid_index lo, hi;
+    for(int a = 0; a < D; ++a) {
+      lo[a] = int(std::floor(CGAL::to_double((p[a] - radius - origin_[a]) / spacing_[a])));
+      hi[a] = int(std::ceil(CGAL::to_double((p[a] + radius - origin_[a]) / spacing_[a])));
+      if(!periodic_[a]) {
+        lo[a] = (std::max)(lo[a], 0);
+        hi[a] = (std::min)(hi[a], sizes_[a] - 1);
+      } else if(hi[a] - lo[a] + 1 > sizes_[a]) {
+        hi[a] = lo[a] + sizes_[a] - 1;
+      }
+    }
+    Grid_index idx = lo;
+    while(true) {
+      Grid_index w_idx = idx;
+      for(int a = 0; a < D; ++a)
+        if(periodic_[a]) w_idx[a] = ((idx[a] % sizes_[a]) + sizes_[a]) % sizes_[a];
+      Node_index n = node(w_idx);
+      if(n != null_node) {
+        Coordinates d = displacement(p, n);
+        if(d.norm() <= radius && std::find(seen.begin(), seen.end(), n) == seen.end()) {
+          seen.push_back(n);
+          f(n, d);
+        }
+      }
+      int a = 0;
+      for(; a < D; ++a) {
+        if(++idx[a] <= hi[a]) break;
+        idx[a] = lo[a];
+      }
+      if(a == D) break;
+    }
+  }
+
+  /// @}
+
+private:
+  Node_index slot_of(const Grid_index& idx) const
+  {
+    std::size_t b = 0, stride = 1;
+    for(int a = 0; a < D; ++a) {
+      b += std::size_t(idx[a] >> block_bits) * stride;
+      stride *= std::size_t(nbricks_[a]);
+    }
+    std::int32_t brick = directory_[b];
+    if(brick < 0)
+      return null_node;
+    std::size_t local = 0;
+    for(int a = 0; a < D; ++a)
+      local |= std::size_t(idx[a] & (block_side - 1)) << (a * block_bits);
+    Node_index n = Node_index(std::size_t(brick) * block_size + local);
+    return present_[n] ? n : null_node;
+  }
+
+  template <class Keep>
+  void init(const Grid_index& sizes, const std::array<FT, D>& spacing, const Coordinates& origin,
+            const std::array<bool, D>& periodic, const Keep& keep)
+  {
+    sizes_ = sizes;
+    spacing_ = spacing;
+    origin_ = origin;
+    periodic_ = periodic;
+    std::size_t total_bricks = 1;
+    for(int a = 0; a < D; ++a) {
+      const int minimum = periodic_[a] ? 3 : 2;
+      if(sizes_[a] < minimum) {
+        std::ostringstream s;
+        s << "Regular_grid: axis " << a << " has " << sizes_[a] << " nodes; at least " << minimum
+          << (periodic_[a] ? " are needed on a periodic axis" : " are needed");
+        throw Invalid_input(s.str());
+      }
+      double h = CGAL::to_double(spacing_[a]);
+      if(!(std::isfinite(h) && h > 0)) {
+        std::ostringstream s;
+        s << "Regular_grid: spacing along axis " << a << " is " << h
+          << "; it must be finite and positive";
+        throw Invalid_input(s.str());
+      }
+      if(!std::isfinite(CGAL::to_double(origin_[a]))) {
+        std::ostringstream s;
+        s << "Regular_grid: origin coordinate " << a << " is " << CGAL::to_double(origin_[a]);
+        throw Invalid_input(s.str());
+      }
+      nbricks_[a] = (sizes_[a] + block_side - 1) >> block_bits;
+      total_bricks *= std::size_t(nbricks_[a]);
+    }
+    directory_.assign(total_bricks, -1);
+    brick_origin_.clear();
+    present_.clear();
+    number_of_nodes_ = 0;
+
+    std::vector<std::uint8_t> mask(block_size);
+    Grid_index bidx{};
+    for(std::size_t b = 0; b < total_bricks; ++b) {
+      std::size_t r = b;
+      for(int a = 0; a < D; ++a) {
+        bidx[a] = int(r % std::size_t(nbricks_[a])) << block_bits;
+        r /= std::size_t(nbricks_[a]);
+      }
+      std::size_t count = 0;
+      for(std::size_t l = 0; l < block_size; ++l) {
+        Grid_index idx;
+        bool inside = true;
+        for(int a = 0; a < D; ++a) {
+          idx[a] = bidx[a] + int((l >> (a * block_bits)) & (block_side - 1));
+          inside = inside && idx[a] < sizes_[a];
+        }
+        mask[l] = (inside && keep(static_cast<const Grid_index&>(idx))) ? 1 : 0;
+        count += mask[l];
+      }
+      if(count == 0)
+        continue;
+      if(present_.size() + block_size > std::size_t(null_node))
+        throw Invalid_input("Regular_grid: too many nodes for 32-bit node indices");
+      directory_[b] = std::int32_t(brick_origin_.size());
+      brick_origin_.push_back(bidx);
+      present_.insert(present_.end(), mask.begin(), mask.end());
+      number_of_nodes_ += count;
+    }
+  }
+
+  Grid_index sizes_;
+  std::array<FT, D> spacing_;
+  Coordinates origin_;
+  std::array<bool, D> periodic_;
+  std::array<int, D> nbricks_;
+  std::vector<std::int32_t> directory_;
+  std::vector<Grid_index> brick_origin_;
+  std::vector<std::uint8_t> present_;
+  std::size_t number_of_nodes_ = 0;
+};
+
+/*!
+\ingroup PkgAnisotropicGeodesicDiscretizations
+A regular 2D grid, possibly with periodic axes: `Regular_grid<Traits, 2>`.
+*/
+template <class Traits>
+using Regular_grid_2 = Regular_grid<Traits, 2>;
+
+/*!
+\ingroup PkgAnisotropicGeodesicDiscretizations
+A regular 3D grid, full or restricted to a sparse node set such as a narrow band:
+`Regular_grid<Traits, 3>`.
+*/
+template <class Traits>
+using Regular_grid_3 = Regular_grid<Traits, 3>;
+
+} // namespace Anisotropic_geodesic
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_REGULAR_GRID_H

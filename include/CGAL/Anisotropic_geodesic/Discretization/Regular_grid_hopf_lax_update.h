@@ -1,0 +1,306 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+
+#ifndef CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_REGULAR_GRID_HOPF_LAX_UPDATE_H
+#define CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_REGULAR_GRID_HOPF_LAX_UPDATE_H
+
+#include <CGAL/Anisotropic_geodesic/Discretization/Grid_stencil.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
+#include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/Solver/Hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/internal/hopf_lax_simplex.h>
+#include <CGAL/Anisotropic_geodesic/internal/symmetric_tensor.h>
+
+#include <CGAL/number_utils.h>
+
+#include <array>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_geodesic {
+
+namespace internal {
+template <class F, class = void>
+struct Is_constant_tensor_field : std::false_type {};
+template <class F>
+struct Is_constant_tensor_field<F, std::enable_if_t<F::is_constant>> : std::true_type {};
+} // namespace internal
+
+/*!
+\ingroup PkgAnisotropicGeodesicSolver
+
+\brief The Hopf-Lax update on a `Regular_grid` with a `Grid_stencil`.
+
+At construction the tensor field is evaluated at every node, checked (finite, symmetric
+positive definite; `Invalid_input` names the node and the tensor otherwise) and inverted; the
+dual tensor `N = M^-1` is stored packed per node (once for a constant field, for which the
+inverse Gram matrices of all simplices are also precomputed).
+
+The update of node `x` is the minimum, over the stencil's vertices, pairs and (3D) triples
+whose nodes exist and are reached, of the simplex solve of `internal::hopf_lax_simplex`,
+with the tensor frozen at `x`.
+
+\cgalModels `FimLocalUpdate`
+*/
+template <class Traits, int D, class TensorField>
+class Hopf_lax_update<Regular_grid<Traits, D>, TensorField>
+{
+public:
+  /// The discretization.
+  typedef Regular_grid<Traits, D> Discretization;
+  /// The number type.
+  typedef typename Traits::FT FT;
+  /// The node index.
+  typedef typename Discretization::Node_index Node_index;
+  /// The coordinates.
+  typedef typename Discretization::Coordinates Coordinates;
+  /// The stencil type.
+  typedef Grid_stencil<D> Stencil;
+  /// The largest number of stencil vertices this class accepts.
+  static constexpr int max_vertices = 64;
+
+  /// The default stencil: `box_stencil<D>()` (8 neighbours in 2D, 26 in 3D).
+  static Stencil default_stencil() { return box_stencil<D>(); }
+
+  /*!
+  Prepares the update of grid `g` for tensor field `m` with stencil `s`.
+  \throws Invalid_input if a tensor is not finite or not symmetric positive definite, or if the
+  stencil is empty, too large or not symmetric.
+  */
+  Hopf_lax_update(const Discretization& g, const TensorField& m, const Stencil& s = default_stencil())
+    : grid_(&g), stencil_(s)
+  {
+    const int nv = int(stencil_.vertices.size());
+    if(nv == 0 || nv > max_vertices)
+      throw Invalid_input("Hopf_lax_update: the stencil must have between 1 and 64 vertices");
+    for(const auto& o : stencil_.vertices) {
+      std::array<int, D> neg;
+      for(int a = 0; a < D; ++a) neg[a] = -o[a];
+      bool found = false;
+      for(const auto& p : stencil_.vertices) found = found || p == neg;
+      if(!found)
+        throw Invalid_input("Hopf_lax_update: the stencil is not symmetric");
+    }
+    if(stencil_.radius >= Discretization::block_side / 2)
+      throw Invalid_input("Hopf_lax_update: the stencil is too wide for the grid's blocks");
+    for(const auto& o : stencil_.vertices) {
+      Coordinates y;
+      for(int a = 0; a < D; ++a) y[a] = FT(o[a]) * g.spacing()[a];
+      y_.push_back(y);
+      delta_.push_back(Discretization::in_block_delta(o));
+    }
+    for(const auto& p : stencil_.pairs)
+      pair_euclid_.push_back(FT(1 - 1e-9) * segment_distance(y_[p[0]], y_[p[1]]));
+    for(const auto& t : stencil_.triples)
+      triple_euclid_.push_back(FT(1 - 1e-9) * plane_distance(t));
+    interior_.assign(Discretization::block_size, 0);
+    for(std::size_t l = 0; l < Discretization::block_size; ++l) {
+      auto li = Discretization::local_index(typename Discretization::Node_index(l));
+      bool in = true;
+      for(int a = 0; a < D; ++a)
+        in = in && li[a] >= stencil_.radius && li[a] < Discretization::block_side - stencil_.radius;
+      interior_[l] = in;
+    }
+
+    constant_ = internal::Is_constant_tensor_field<TensorField>::value;
+    if(constant_) {
+      Eigen::Matrix<FT, D, D> M = m(Node_index(0), g.origin());
+      double lmax = 0;
+      n_const_ = internal::pack<FT, D>(internal::checked_spd_inverse<FT, D>(
+          M, [] { return std::string("every node (constant field)"); }, &lmax));
+      scale_const_ = FT(1) / CGAL::sqrt(FT(lmax));
+      build_constant_tables();
+    } else {
+      n_.resize(g.number_of_slots());
+      scale_.resize(g.number_of_slots());
+      for(Node_index n = 0; n < Node_index(g.number_of_slots()); ++n) {
+        if(!g.is_node(n)) continue;
+        Eigen::Matrix<FT, D, D> M = m(n, g.coordinates(n));
+        double lmax = 0;
+        n_[n] = internal::pack<FT, D>(internal::checked_spd_inverse<FT, D>(M, [&] { return g.describe(n); }, &lmax));
+        scale_[n] = FT(1) / CGAL::sqrt(FT(lmax));
+      }
+    }
+  }
+
+  /// The grid.
+  const Discretization& discretization() const { return *grid_; }
+  /// The stencil.
+  const Stencil& stencil() const { return stencil_; }
+  /// The number of stencil vertices (an upper bound of what `gather()` writes).
+  int number_of_vertices() const { return int(y_.size()); }
+
+  /*!
+  Writes the nodes at the stencil's vertices of `n` to `out` (`null_node` where there is none:
+  outside the grid or outside the node subset) and returns their number. Because the stencil
+  is symmetric these are also the nodes whose update reads `n`.
+  */
+  int gather(Node_index n, Node_index* out) const
+  {
+    const int nv = int(y_.size());
+    const std::size_t local = std::size_t(n) & (Discretization::block_size - 1);
+    if(interior_[local]) {
+      for(int i = 0; i < nv; ++i) {
+        Node_index id = Node_index(std::ptrdiff_t(n) + delta_[i]);
+        out[i] = grid_->is_node(id) ? id : Discretization::null_node;
+      }
+    } else {
+      for(int i = 0; i < nv; ++i)
+        out[i] = grid_->neighbor(n, stencil_.vertices[i]);
+    }
+    return nv;
+  }
+
+  /*!
+  The updated value of `n` from the values `v` at its stencil vertices (in the order of
+  `gather()`, `+infinity` where there is no value): the minimum of `best` and of every
+  accepted simplex candidate. Simplices whose smallest value is not below `best` are skipped,
+  since they cannot improve it.
+  */
+  FT evaluate(Node_index n, const FT* v, FT best) const
+  {
+    const int nv = int(y_.size());
+    const internal::Packed_symmetric<FT, D>& N = constant_ ? n_const_ : n_[n];
+    const FT inf = std::numeric_limits<FT>::infinity();
+    for(int i = 0; i < nv; ++i)
+      if(v[i] < best) {
+        FT c = v[i] + (constant_ ? vcost_[i] : CGAL::sqrt(internal::bilinear<FT, D>(N, y_[i], y_[i])));
+        if(c < best) best = c;
+      }
+    // A simplex cannot give less than its smallest value plus its distance from x, which is
+    // at least sqrt(lambda_min(N)) times its Euclidean distance: skip those that cannot improve.
+    const FT scale = constant_ ? scale_const_ : scale_[n];
+    for(std::size_t s = 0; s < stencil_.pairs.size(); ++s) {
+      const auto& p = stencil_.pairs[s];
+      FT vv[2] = {v[p[0]], v[p[1]]};
+      if(!(vv[0] < inf && vv[1] < inf)) continue;
+      if((std::min)(vv[0], vv[1]) + (constant_ ? pair_lb_[s] : scale * pair_euclid_[s]) >= best) continue;
+      FT qbuf[4];
+      const FT* q = qbuf;
+      if(constant_)
+        q = &pair_q_[4 * s];
+      else if(!internal::invert_gram_2(internal::bilinear<FT, D>(N, y_[p[0]], y_[p[0]]),
+                                       internal::bilinear<FT, D>(N, y_[p[0]], y_[p[1]]),
+                                       internal::bilinear<FT, D>(N, y_[p[1]], y_[p[1]]), qbuf))
+        continue;
+      FT c;
+      if(internal::hopf_lax_simplex<FT, 2>(q, vv, c) && c < best) best = c;
+    }
+    if constexpr(D == 3) {
+      for(std::size_t s = 0; s < stencil_.triples.size(); ++s) {
+        const auto& t = stencil_.triples[s];
+        FT vv[3] = {v[t[0]], v[t[1]], v[t[2]]};
+        if(!(vv[0] < inf && vv[1] < inf && vv[2] < inf) ||
+           (std::min)({vv[0], vv[1], vv[2]}) + scale * triple_euclid_[s] >= best)
+          continue;
+        FT qbuf[9];
+        const FT* q = qbuf;
+        if(constant_)
+          q = &triple_q_[9 * s];
+        else {
+          FT gm[9];
+          for(int i = 0; i < 3; ++i)
+            for(int j = 0; j < 3; ++j)
+              gm[3 * i + j] = internal::bilinear<FT, D>(N, y_[t[i]], y_[t[j]]);
+          if(!internal::invert_gram_3(gm, qbuf)) continue;
+        }
+        FT c;
+        if(internal::hopf_lax_simplex<FT, 3>(q, vv, c) && c < best) best = c;
+      }
+    }
+    return best;
+  }
+
+  /// The cost `sqrt(d^T N(n) d)` of the straight displacement `d` in the dual metric frozen at `n`:
+  /// the exact distance for a tensor that is constant near `n`.
+  FT distance(Node_index n, const Coordinates& d) const
+  {
+    const internal::Packed_symmetric<FT, D>& N = constant_ ? n_const_ : n_[n];
+    return CGAL::sqrt(internal::bilinear<FT, D>(N, d, d));
+  }
+
+  /// The dual tensor `N = M^-1` at node `n`.
+  Eigen::Matrix<FT, D, D> dual_tensor(Node_index n) const
+  {
+    return internal::unpack<FT, D>(constant_ ? n_const_ : n_[n]);
+  }
+
+private:
+  void build_constant_tables()
+  {
+    const auto& N = n_const_;
+    for(const auto& y : y_)
+      vcost_.push_back(CGAL::sqrt(internal::bilinear<FT, D>(N, y, y)));
+    for(const auto& p : stencil_.pairs) {
+      // Exact N-distance from x to the segment: a sharp bound for skipping.
+      const Coordinates& a = y_[p[0]];
+      const Coordinates& b = y_[p[1]];
+      Coordinates e = a - b;
+      FT ee = internal::bilinear<FT, D>(N, e, e);
+      FT lam = -internal::bilinear<FT, D>(N, b, e) / ee;
+      lam = (std::max)(FT(0), (std::min)(FT(1), lam));
+      Coordinates c = b + lam * e;
+      pair_lb_.push_back(FT(1 - 1e-9) * CGAL::sqrt(internal::bilinear<FT, D>(N, c, c)));
+      FT q[4];
+      bool ok = internal::invert_gram_2(internal::bilinear<FT, D>(N, y_[p[0]], y_[p[0]]),
+                                        internal::bilinear<FT, D>(N, y_[p[0]], y_[p[1]]),
+                                        internal::bilinear<FT, D>(N, y_[p[1]], y_[p[1]]), q);
+      CGAL_assertion(ok);
+      CGAL_USE(ok);
+      pair_q_.insert(pair_q_.end(), q, q + 4);
+    }
+    for(const auto& t : stencil_.triples) {
+      FT gm[9], q[9];
+      for(int i = 0; i < 3; ++i)
+        for(int j = 0; j < 3; ++j)
+          gm[3 * i + j] = internal::bilinear<FT, D>(N, y_[t[i]], y_[t[j]]);
+      bool ok = internal::invert_gram_3(gm, q);
+      CGAL_assertion(ok);
+      CGAL_USE(ok);
+      triple_q_.insert(triple_q_.end(), q, q + 9);
+    }
+  }
+
+  static FT segment_distance(const Coordinates& a, const Coordinates& b)
+  {
+    Coordinates e = a - b;
+    FT lam = -b.dot(e) / e.dot(e);
+    lam = (std::max)(FT(0), (std::min)(FT(1), lam));
+    return (b + lam * e).norm();
+  }
+
+  // Distance from x to the plane of a triple: a lower bound of its distance to the triangle.
+  FT plane_distance(const std::array<int, 3>& t) const
+  {
+    if constexpr(D == 3) {
+      Eigen::Matrix<FT, 3, 1> a = y_[t[0]], b = y_[t[1]], c = y_[t[2]];
+      Eigen::Matrix<FT, 3, 1> nrm = (b - a).cross(c - a);
+      return CGAL::abs(nrm.dot(a)) / nrm.norm();
+    } else {
+      CGAL_USE(t);
+      return FT(0);
+    }
+  }
+
+  const Discretization* grid_;
+  Stencil stencil_;
+  std::vector<Coordinates> y_;
+  std::vector<std::ptrdiff_t> delta_;
+  std::vector<std::uint8_t> interior_;
+  bool constant_ = false;
+  internal::Packed_symmetric<FT, D> n_const_{};
+  std::vector<internal::Packed_symmetric<FT, D>> n_;
+  FT scale_const_ = FT(0);
+  std::vector<FT> scale_;  // 1 / sqrt(lambda_max(M)) = sqrt(lambda_min(N)) per node
+  std::vector<FT> pair_euclid_, triple_euclid_, pair_lb_;
+  std::vector<FT> vcost_, pair_q_, triple_q_;
+};
+
+} // namespace Anisotropic_geodesic
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_REGULAR_GRID_HOPF_LAX_UPDATE_H

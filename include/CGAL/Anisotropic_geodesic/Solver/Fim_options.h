@@ -1,0 +1,99 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+
+#ifndef CGAL_ANISOTROPIC_GEODESIC_SOLVER_FIM_OPTIONS_H
+#define CGAL_ANISOTROPIC_GEODESIC_SOLVER_FIM_OPTIONS_H
+
+#include <cstddef>
+#include <functional>
+#include <limits>
+
+namespace CGAL {
+namespace Anisotropic_geodesic {
+
+/*!
+\ingroup PkgAnisotropicGeodesicSolver
+\brief What the progress callback of the solver receives after each iteration.
+*/
+struct Fim_progress
+{
+  /// Iterations done so far.
+  std::size_t iterations = 0;
+  /// Blocks active for the next iteration.
+  std::size_t active_blocks = 0;
+  /// Node updates done so far.
+  std::size_t node_updates = 0;
+};
+
+/*!
+\ingroup PkgAnisotropicGeodesicSolver
+\brief What a solve did: returned with the `Distance_field`.
+*/
+struct Fim_statistics
+{
+  /// Outer iterations (rounds over the active blocks).
+  std::size_t iterations = 0;
+  /// Local updates evaluated, all nodes and sweeps counted.
+  std::size_t node_updates = 0;
+  /// Block visits (one block processed in one iteration).
+  std::size_t block_visits = 0;
+  /// Nodes that received a finite value.
+  std::size_t reached_nodes = 0;
+  /// Nodes of the discretization.
+  std::size_t nodes = 0;
+  /// Label slots kept per node.
+  int label_slots = 1;
+  /// Threads the solver could use.
+  int threads = 1;
+  /// Wall-clock seconds of the solve (sources and iterations; not the tensor preparation).
+  double seconds = 0;
+  /// `true` if the active list emptied; `false` if the iteration cap or the callback stopped it.
+  bool converged = false;
+};
+
+/*!
+\ingroup PkgAnisotropicGeodesicSolver
+
+\brief The settings of a `Fast_iterative_method` solve. Each has a default; set only those you need:
+\code
+Fim_options<double> o;
+o.stop_distance = 2.0;
+o.number_of_threads = 1;
+\endcode
+*/
+template <class FT>
+struct Fim_options
+{
+  /// A node counts as changed, and its dependents are revisited, when its value drops by more
+  /// than this (absolute, in distance units). The solve ends when no node changes. The default
+  /// is tight enough for the result to be the scheme's fixed point to about 1e-12.
+  FT tolerance = FT(1e-12);
+  /// Nodes whose value would exceed this stay unreached (value `+infinity`, label -1), and the
+  /// front stops there. Default: no limit.
+  FT stop_distance = std::numeric_limits<FT>::infinity();
+  /// Cap on the outer iterations; when reached the solve stops with `converged == false`.
+  std::size_t max_iterations = (std::numeric_limits<std::size_t>::max)();
+  /// Threads for a parallel solve; 0 uses every core TBB sees. Ignored by `Sequential_tag`.
+  /// The result does not depend on it.
+  int number_of_threads = 0;
+  /// Distances of how many distinct labels each node keeps (1 to 4); 0 picks 1 for a single label and
+  /// 2 for several. Two slots make the nearest-source labels agree with the argmin over separate
+  /// solves also next to Voronoi boundaries (away from points where three regions meet).
+  int label_slots = 0;
+  /// A point source initialises the corners of its cell and the nodes within this Euclidean
+  /// radius (in the discretization's coordinates) with the exact distance of the metric frozen
+  /// at the source. Zero (the default) initialises the cell's corners only; a fixed radius removes
+  /// the `log(1/h)` error of point sources.
+  FT initialization_radius = FT(0);
+  /// Gauss-Seidel sweeps of one block per iteration, at most (alternating directions).
+  int max_block_sweeps = 4;
+  /// Called after each iteration; return `false` to stop the solve.
+  std::function<bool(const Fim_progress&)> progress;
+};
+
+} // namespace Anisotropic_geodesic
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_GEODESIC_SOLVER_FIM_OPTIONS_H

@@ -1,0 +1,107 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+
+#ifndef CGAL_ANISOTROPIC_GEODESIC_INTERNAL_HOPF_LAX_SIMPLEX_H
+#define CGAL_ANISOTROPIC_GEODESIC_INTERNAL_HOPF_LAX_SIMPLEX_H
+
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+
+namespace CGAL {
+namespace Anisotropic_geodesic {
+namespace internal {
+
+// The one local solver of the package, shared by grids in 2D and 3D and by meshes.
+//
+// Node x, simplex of m vertices y_1..y_m (edge vectors Y = [y_i - x]), vertex values v_i,
+// dual metric N = M^-1. The Hopf-Lax value
+//     min over lambda in the simplex of  sum lambda_i v_i + |sum lambda_i (y_i - x)|_N
+// is, when the minimiser is interior, the value g of the linear function through (x, g) and
+// (y_i, v_i) that satisfies the eikonal equation grad^T M grad = 1, i.e. with the inverse
+// Gram matrix Q = (Y^T N Y)^-1:
+//     (v - g 1)^T Q (v - g 1) = 1,   larger root,
+// accepted only if the characteristic -M grad enters the simplex: Q (g 1 - v) >= 0.
+// For axis-aligned simplices of a grid this is the paper's Godunov update (with the Schur
+// complement on 3D faces and the 1D update a + h sqrt(N_ii) on edges); the boundary cases
+// are the simplex's faces, which the caller tries separately.
+//
+// Q is given as a full row-major m x m array. Returns false when the minimiser is not
+// interior (or the quadratic has no real root); `out` is then untouched.
+template <class FT, int m>
+inline bool hopf_lax_simplex(const FT* Q, const FT* v, FT& out)
+{
+  FT vmin = v[0];
+  for(int i = 1; i < m; ++i)
+    vmin = (std::min)(vmin, v[i]);
+  FT w[m], q1[m], qw[m];
+  for(int i = 0; i < m; ++i)
+    w[i] = v[i] - vmin;  // subtract the smallest value: keeps the digits of the root
+  FT a(0), b(0), c(0);
+  for(int i = 0; i < m; ++i) {
+    FT s1(0), sw(0);
+    for(int j = 0; j < m; ++j) {
+      s1 += Q[i * m + j];
+      sw += Q[i * m + j] * w[j];
+    }
+    q1[i] = s1;
+    qw[i] = sw;
+    a += s1;
+    b += sw;
+    c += w[i] * sw;
+  }
+  c -= FT(1);
+  // a t^2 - 2 b t + c = 0
+  const FT disc = b * b - a * c;
+  if(!(disc >= FT(0)) || !(a > FT(0)))
+    return false;
+  const FT t = (b + CGAL::sqrt(disc)) / a;
+  for(int i = 0; i < m; ++i)
+    if(t * q1[i] - qw[i] < FT(0))
+      return false;
+  out = vmin + t;
+  return true;
+}
+
+// Inverse of a symmetric positive definite 2x2 or 3x3 Gram matrix, full row-major storage.
+// Returns false if the matrix is numerically singular.
+template <class FT>
+inline bool invert_gram_2(FT g00, FT g01, FT g11, FT* q)
+{
+  const FT det = g00 * g11 - g01 * g01;
+  if(!(det > FT(0)))
+    return false;
+  q[0] = g11 / det;
+  q[1] = q[2] = -g01 / det;
+  q[3] = g00 / det;
+  return true;
+}
+
+template <class FT>
+inline bool invert_gram_3(const FT* g /* full 3x3 */, FT* q)
+{
+  const FT c00 = g[4] * g[8] - g[5] * g[7];
+  const FT c01 = g[5] * g[6] - g[3] * g[8];
+  const FT c02 = g[3] * g[7] - g[4] * g[6];
+  const FT det = g[0] * c00 + g[1] * c01 + g[2] * c02;
+  if(!(det > FT(0)))
+    return false;
+  q[0] = c00 / det;
+  q[1] = (g[2] * g[7] - g[1] * g[8]) / det;
+  q[2] = (g[1] * g[5] - g[2] * g[4]) / det;
+  q[3] = c01 / det;
+  q[4] = (g[0] * g[8] - g[2] * g[6]) / det;
+  q[5] = (g[2] * g[3] - g[0] * g[5]) / det;
+  q[6] = c02 / det;
+  q[7] = (g[1] * g[6] - g[0] * g[7]) / det;
+  q[8] = (g[0] * g[4] - g[1] * g[3]) / det;
+  return true;
+}
+
+} // namespace internal
+} // namespace Anisotropic_geodesic
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_GEODESIC_INTERNAL_HOPF_LAX_SIMPLEX_H
