@@ -139,6 +139,24 @@ public:
   /// The block that owns slot `n`.
   static std::size_t block_of(Node_index n) { return std::size_t(n) >> (D * block_bits); }
 
+  /*!
+  The block adjacent to block `b` in direction `code` (`code = sum_a (d_a + 1) 3^a` with
+  `d_a` in {-1, 0, 1}), wrapped on periodic axes: its index, -1 if there is none (outside the grid,
+  or not allocated), or -2 if the move must go through `neighbor()` (a periodic axis whose
+  size is not a multiple of the block side).
+  */
+  std::int32_t neighbor_block(std::size_t b, int code) const { return neighbor_blocks_[b * codes + std::size_t(code)]; }
+
+  /// The number of direction codes of `neighbor_block()`: `3^D`.
+  static constexpr int codes = (D == 2) ? 9 : 27;
+
+  /// Whether moves out of slots of block `b` may need the wrap of a periodic axis whose size is not
+  /// a multiple of the block side (then only `neighbor()` gives them right).
+  bool needs_wrapping(std::size_t b) const { return wrap_[b] != 0; }
+
+  /// Whether every slot of block `b` is a node (no slot outside the grid or the node subset).
+  bool is_full_block(std::size_t b) const { return full_[b] != 0; }
+
   /// The grid coordinates of slot `n`.
   Grid_index grid_index(Node_index n) const
   {
@@ -427,6 +445,8 @@ private:
     }
     directory_.assign(total_bricks, -1);
     brick_origin_.clear();
+    full_.clear();
+    wrap_.clear();
     present_.clear();
     number_of_nodes_ = 0;
 
@@ -455,9 +475,35 @@ private:
         throw Invalid_input("Regular_grid: too many nodes for 32-bit node indices");
       directory_[b] = std::int32_t(brick_origin_.size());
       brick_origin_.push_back(bidx);
+      full_.push_back(count == block_size ? 1 : 0);
+      bool wrap = false;
+      for(int a = 0; a < D; ++a)
+        wrap = wrap || (periodic_[a] && sizes_[a] % block_side != 0 &&
+                        (bidx[a] + block_side >= sizes_[a] || bidx[a] == 0));
+      wrap_.push_back(wrap ? 1 : 0);
       present_.insert(present_.end(), mask.begin(), mask.end());
       number_of_nodes_ += count;
     }
+    // Adjacent blocks, for the fast neighbour look-up of the local updates.
+    neighbor_blocks_.assign(brick_origin_.size() * codes, -1);
+    for(std::size_t b = 0; b < brick_origin_.size(); ++b)
+      for(int code = 0; code < codes; ++code) {
+        std::int32_t& out = neighbor_blocks_[b * codes + std::size_t(code)];
+        std::size_t dir = 0, stride = 1;
+        bool ok = true;
+        for(int a = 0, c = code; a < D; ++a, c /= 3) {
+          int bi = (brick_origin_[b][a] >> block_bits) + (c % 3) - 1;
+          if(bi < 0 || bi >= nbricks_[a]) {
+            if(!periodic_[a]) { ok = false; break; }
+            if(sizes_[a] % block_side != 0) { out = -2; ok = false; break; }
+            bi = (bi + nbricks_[a]) % nbricks_[a];
+          }
+          dir += std::size_t(bi) * stride;
+          stride *= std::size_t(nbricks_[a]);
+        }
+        if(ok) out = directory_[dir];
+      }
+    CGAL_postcondition(present_.size() == brick_origin_.size() * block_size);
   }
 
   Grid_index sizes_;
@@ -467,6 +513,8 @@ private:
   std::array<int, D> nbricks_;
   std::vector<std::int32_t> directory_;
   std::vector<Grid_index> brick_origin_;
+  std::vector<std::uint8_t> full_, wrap_;
+  std::vector<std::int32_t> neighbor_blocks_;
   std::vector<std::uint8_t> present_;
   std::size_t number_of_nodes_ = 0;
 };

@@ -15,7 +15,9 @@
 
 #include <CGAL/number_utils.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <type_traits>
 #include <vector>
@@ -61,7 +63,7 @@ public:
   /// The stencil type.
   typedef Grid_stencil<D> Stencil;
   /// The largest number of stencil vertices this class accepts.
-  static constexpr int max_vertices = 64;
+  static constexpr int max_vertices = 32;
 
   /// The default stencil: `box_stencil<D>()` (8 neighbours in 2D, 26 in 3D).
   static Stencil default_stencil() { return box_stencil<D>(); }
@@ -76,7 +78,7 @@ public:
   {
     const int nv = int(stencil_.vertices.size());
     if(nv == 0 || nv > max_vertices)
-      throw Invalid_input("Hopf_lax_update: the stencil must have between 1 and 64 vertices");
+      throw Invalid_input("Hopf_lax_update: the stencil must have between 1 and 32 vertices");
     for(const auto& o : stencil_.vertices) {
       std::array<int, D> neg;
       for(int a = 0; a < D; ++a) neg[a] = -o[a];
@@ -85,6 +87,8 @@ public:
       if(!found)
         throw Invalid_input("Hopf_lax_update: the stencil is not symmetric");
     }
+    if(stencil_.pairs.size() > 128)
+      throw Invalid_input("Hopf_lax_update: the stencil has more than 128 pairs");
     if(stencil_.radius >= Discretization::block_side / 2)
       throw Invalid_input("Hopf_lax_update: the stencil is too wide for the grid's blocks");
     for(const auto& o : stencil_.vertices) {
@@ -93,10 +97,57 @@ public:
       y_.push_back(y);
       delta_.push_back(Discretization::in_block_delta(o));
     }
+    for(const auto& o : stencil_.vertices) {
+      std::array<int, D> neg;
+      for(int a = 0; a < D; ++a) neg[a] = -o[a];
+      opposite_.push_back(int(std::find(stencil_.vertices.begin(), stencil_.vertices.end(), neg) -
+                              stencil_.vertices.begin()));
+    }
+    all_vertices_ = nv == 32 ? ~std::uint32_t(0) : (std::uint32_t(1) << nv) - 1;
+    vertex_pairs_.assign(nv, {});
+    vertex_triples_.assign(nv, {});
+    for(std::size_t k = 0; k < stencil_.pairs.size(); ++k)
+      for(int i : stencil_.pairs[k]) vertex_pairs_[i].push_back(int(k));
+    for(std::size_t k = 0; k < stencil_.triples.size(); ++k)
+      for(int i : stencil_.triples[k]) vertex_triples_[i].push_back(int(k));
+    for(const auto& t : stencil_.triples) {
+      std::array<int, 3> tp{-1, -1, -1};
+      for(int e = 0; e < 3; ++e) {
+        const int u = (std::min)(t[e], t[(e + 1) % 3]), w = (std::max)(t[e], t[(e + 1) % 3]);
+        for(std::size_t k = 0; k < stencil_.pairs.size(); ++k)
+          if((std::min)(stencil_.pairs[k][0], stencil_.pairs[k][1]) == u &&
+             (std::max)(stencil_.pairs[k][0], stencil_.pairs[k][1]) == w)
+            tp[e] = int(k);
+      }
+      if(tp[0] < 0 || tp[1] < 0 || tp[2] < 0)
+        throw Invalid_input("Hopf_lax_update: an edge of a stencil triple is not among the stencil pairs");
+      triple_pairs_.push_back(tp);
+    }
+    for(const auto& p : stencil_.pairs)
+      pair_mask_.push_back((std::uint32_t(1) << p[0]) | (std::uint32_t(1) << p[1]));
+    for(const auto& t : stencil_.triples)
+      triple_mask_.push_back((std::uint32_t(1) << t[0]) | (std::uint32_t(1) << t[1]) | (std::uint32_t(1) << t[2]));
     for(const auto& p : stencil_.pairs)
       pair_euclid_.push_back(FT(1 - 1e-9) * segment_distance(y_[p[0]], y_[p[1]]));
     for(const auto& t : stencil_.triples)
       triple_euclid_.push_back(FT(1 - 1e-9) * plane_distance(t));
+    border_code_.assign(Discretization::block_size * std::size_t(nv), 0);
+    border_local_.assign(Discretization::block_size * std::size_t(nv), 0);
+    for(std::size_t l = 0; l < Discretization::block_size; ++l) {
+      auto li = Discretization::local_index(typename Discretization::Node_index(l));
+      for(int i = 0; i < nv; ++i) {
+        int code = 0, pow3 = 1;
+        std::size_t target = 0;
+        for(int a = 0; a < D; ++a, pow3 *= 3) {
+          int t = li[a] + stencil_.vertices[i][a];
+          int d = t < 0 ? -1 : (t >= Discretization::block_side ? 1 : 0);
+          code += (d + 1) * pow3;
+          target |= std::size_t(t - d * Discretization::block_side) << (a * Discretization::block_bits);
+        }
+        border_code_[l * std::size_t(nv) + i] = std::uint8_t(code);
+        border_local_[l * std::size_t(nv) + i] = std::uint16_t(target);
+      }
+    }
     interior_.assign(Discretization::block_size, 0);
     for(std::size_t l = 0; l < Discretization::block_size; ++l) {
       auto li = Discretization::local_index(typename Discretization::Node_index(l));
@@ -114,15 +165,18 @@ public:
           M, [] { return std::string("every node (constant field)"); }, &lmax));
       scale_const_ = FT(1) / CGAL::sqrt(FT(lmax));
       build_constant_tables();
+      mask_const_ = noncausal_vertices(n_const_);
     } else {
       n_.resize(g.number_of_slots());
       scale_.resize(g.number_of_slots());
+      mask_.resize(g.number_of_slots(), 0);
       for(Node_index n = 0; n < Node_index(g.number_of_slots()); ++n) {
         if(!g.is_node(n)) continue;
         Eigen::Matrix<FT, D, D> M = m(n, g.coordinates(n));
         double lmax = 0;
         n_[n] = internal::pack<FT, D>(internal::checked_spd_inverse<FT, D>(M, [&] { return g.describe(n); }, &lmax));
         scale_[n] = FT(1) / CGAL::sqrt(FT(lmax));
+        mask_[n] = noncausal_vertices(n_[n]);
       }
     }
   }
@@ -142,15 +196,34 @@ public:
   int gather(Node_index n, Node_index* out) const
   {
     const int nv = int(y_.size());
+    const std::size_t b = Discretization::block_of(n);
     const std::size_t local = std::size_t(n) & (Discretization::block_size - 1);
-    if(interior_[local]) {
-      for(int i = 0; i < nv; ++i) {
-        Node_index id = Node_index(std::ptrdiff_t(n) + delta_[i]);
-        out[i] = grid_->is_node(id) ? id : Discretization::null_node;
+    if(grid_->needs_wrapping(b)) {
+      for(int i = 0; i < nv; ++i) out[i] = grid_->neighbor(n, stencil_.vertices[i]);
+    } else if(interior_[local]) {
+      if(grid_->is_full_block(b)) {
+        for(int i = 0; i < nv; ++i) out[i] = Node_index(std::ptrdiff_t(n) + delta_[i]);
+      } else {
+        for(int i = 0; i < nv; ++i) {
+          const Node_index id = Node_index(std::ptrdiff_t(n) + delta_[i]);
+          out[i] = grid_->is_node(id) ? id : Discretization::null_node;
+        }
       }
     } else {
-      for(int i = 0; i < nv; ++i)
-        out[i] = grid_->neighbor(n, stencil_.vertices[i]);
+      // Near the block border: the target block from the grid's table of adjacent blocks.
+      const std::uint8_t* code = &border_code_[local * std::size_t(nv)];
+      const std::uint16_t* target = &border_local_[local * std::size_t(nv)];
+      for(int i = 0; i < nv; ++i) {
+        const std::int32_t nb = grid_->neighbor_block(b, code[i]);
+        if(nb == -2) {
+          out[i] = grid_->neighbor(n, stencil_.vertices[i]);
+        } else if(nb < 0) {
+          out[i] = Discretization::null_node;
+        } else {
+          const Node_index id = Node_index(std::size_t(nb) * Discretization::block_size + target[i]);
+          out[i] = grid_->is_node(id) ? id : Discretization::null_node;
+        }
+      }
     }
     return nv;
   }
@@ -158,61 +231,77 @@ public:
   /*!
   The updated value of `n` from the values `v` at its stencil vertices (in the order of
   `gather()`, `+infinity` where there is no value): the minimum of `best` and of every
-  accepted simplex candidate. Simplices whose smallest value is not below `best` are skipped,
-  since they cannot improve it.
+  accepted simplex candidate. Only the simplices with a vertex in `changed` (bit `i` for vertex
+  `i`) are evaluated: the others' inputs did not change since `best` took them into account.
+  Simplices that cannot go below `best` (smallest value plus a lower bound of their distance) are
+  skipped.
   */
-  FT evaluate(Node_index n, const FT* v, FT best) const
+  FT evaluate(Node_index n, const FT* v, FT best, std::uint32_t changed = ~std::uint32_t(0)) const
   {
     const int nv = int(y_.size());
+    changed &= all_vertices_;
     const internal::Packed_symmetric<FT, D>& N = constant_ ? n_const_ : n_[n];
-    const FT inf = std::numeric_limits<FT>::infinity();
-    for(int i = 0; i < nv; ++i)
+    for(std::uint32_t bits = changed; bits; bits &= bits - 1) {
+      const int i = __builtin_ctz(bits);
       if(v[i] < best) {
         FT c = v[i] + (constant_ ? vcost_[i] : CGAL::sqrt(internal::bilinear<FT, D>(N, y_[i], y_[i])));
         if(c < best) best = c;
       }
-    // A simplex cannot give less than its smallest value plus its distance from x, which is
-    // at least sqrt(lambda_min(N)) times its Euclidean distance: skip those that cannot improve.
-    const FT scale = constant_ ? scale_const_ : scale_[n];
-    for(std::size_t s = 0; s < stencil_.pairs.size(); ++s) {
-      const auto& p = stencil_.pairs[s];
-      FT vv[2] = {v[p[0]], v[p[1]]};
-      if(!(vv[0] < inf && vv[1] < inf)) continue;
-      if((std::min)(vv[0], vv[1]) + (constant_ ? pair_lb_[s] : scale * pair_euclid_[s]) >= best) continue;
-      FT qbuf[4];
-      const FT* q = qbuf;
-      if(constant_)
-        q = &pair_q_[4 * s];
-      else if(!internal::invert_gram_2(internal::bilinear<FT, D>(N, y_[p[0]], y_[p[0]]),
-                                       internal::bilinear<FT, D>(N, y_[p[0]], y_[p[1]]),
-                                       internal::bilinear<FT, D>(N, y_[p[1]], y_[p[1]]), qbuf))
-        continue;
-      FT c;
-      if(internal::hopf_lax_simplex<FT, 2>(q, vv, c) && c < best) best = c;
     }
+    const FT scale = constant_ ? scale_const_ : scale_[n];
+    // Triples first (3D): an accepted triple is the minimum over its closed triangle, so its
+    // edges need no evaluation.
+    std::uint64_t covered[2] = {0, 0};
+    auto cover = [&](int k) { covered[k >> 6] |= std::uint64_t(1) << (k & 63); };
+    auto is_covered = [&](int k) { return (covered[k >> 6] >> (k & 63)) & 1u; };
+    const bool few = __builtin_popcount(changed) * 4 < nv;
     if constexpr(D == 3) {
-      for(std::size_t s = 0; s < stencil_.triples.size(); ++s) {
-        const auto& t = stencil_.triples[s];
-        FT vv[3] = {v[t[0]], v[t[1]], v[t[2]]};
-        if(!(vv[0] < inf && vv[1] < inf && vv[2] < inf) ||
-           (std::min)({vv[0], vv[1], vv[2]}) + scale * triple_euclid_[s] >= best)
-          continue;
-        FT qbuf[9];
-        const FT* q = qbuf;
-        if(constant_)
-          q = &triple_q_[9 * s];
-        else {
-          FT gm[9];
-          for(int i = 0; i < 3; ++i)
-            for(int j = 0; j < 3; ++j)
-              gm[3 * i + j] = internal::bilinear<FT, D>(N, y_[t[i]], y_[t[j]]);
-          if(!internal::invert_gram_3(gm, qbuf)) continue;
+      auto triple = [&](std::size_t s) {
+        if(evaluate_triple(s, N, scale, v, best))
+          for(int e : triple_pairs_[s]) cover(e);
+      };
+      if(few) {
+        for(std::uint32_t bits = changed; bits; bits &= bits - 1) {
+          const int i = __builtin_ctz(bits);
+          const std::uint32_t earlier = changed & ((std::uint32_t(1) << i) - 1);
+          for(int s : vertex_triples_[i])
+            if(!(triple_mask_[s] & earlier)) triple(std::size_t(s));
         }
-        FT c;
-        if(internal::hopf_lax_simplex<FT, 3>(q, vv, c) && c < best) best = c;
+      } else {
+        for(std::size_t s = 0; s < stencil_.triples.size(); ++s)
+          if(triple_mask_[s] & changed) triple(s);
       }
     }
+    if(few) {
+      // Few changed vertices: walk the simplices incident to each, once each.
+      for(std::uint32_t bits = changed; bits; bits &= bits - 1) {
+        const int i = __builtin_ctz(bits);
+        const std::uint32_t earlier = changed & ((std::uint32_t(1) << i) - 1);
+        for(int s : vertex_pairs_[i])
+          if(!(pair_mask_[s] & earlier) && !is_covered(s)) evaluate_pair(std::size_t(s), N, scale, v, best);
+      }
+    } else {
+      for(std::size_t s = 0; s < stencil_.pairs.size(); ++s)
+        if((pair_mask_[s] & changed) && !is_covered(int(s))) evaluate_pair(s, N, scale, v, best);
+    }
     return best;
+  }
+
+  /*!
+  Whether the update of `m = ids[i]`, with `ids` written by `gather(n, ids)`, can be lowered by a
+  new value of `n` that is not below the value of `m`. That happens only through a simplex of
+  `m`'s stencil that contains `n` and is not causal: its inverse Gram matrix has a positive
+  off-diagonal entry (an obtuse simplex in the metric `N(m)`), so that its accepted solutions
+  may lie below some of its vertex values. For causal simplices an accepted value is at least
+  every vertex value, so the solver need not revisit `m`.
+  */
+  /// The position of `n` among the stencil vertices of `ids[i]`, for `ids` written by `gather(n, ids)`.
+  int reverse_index(int i) const { return opposite_[i]; }
+
+  bool may_depend_downwind(Node_index m, int i) const
+  {
+    const std::uint32_t mask = constant_ ? mask_const_ : mask_[m];
+    return (mask >> opposite_[i]) & 1u;
   }
 
   /// The cost `sqrt(d^T N(n) d)` of the straight displacement `d` in the dual metric frozen at `n`:
@@ -253,7 +342,8 @@ private:
       CGAL_USE(ok);
       pair_q_.insert(pair_q_.end(), q, q + 4);
     }
-    for(const auto& t : stencil_.triples) {
+    for(std::size_t k = 0; k < stencil_.triples.size(); ++k) {
+      const auto& t = stencil_.triples[k];
       FT gm[9], q[9];
       for(int i = 0; i < 3; ++i)
         for(int j = 0; j < 3; ++j)
@@ -262,7 +352,94 @@ private:
       CGAL_assertion(ok);
       CGAL_USE(ok);
       triple_q_.insert(triple_q_.end(), q, q + 9);
+      // Exact N-distance from x to the triangle: the minimiser of lambda^T G lambda on the
+      // simplex is Q 1 / (1^T Q 1) when that is non-negative, else it lies on an edge.
+      FT q1[3], a(0);
+      for(int i = 0; i < 3; ++i) {
+        q1[i] = q[3 * i] + q[3 * i + 1] + q[3 * i + 2];
+        a += q1[i];
+      }
+      FT lb;
+      if(q1[0] >= FT(0) && q1[1] >= FT(0) && q1[2] >= FT(0)) {
+        lb = FT(1) / CGAL::sqrt(a);
+      } else {
+        lb = std::numeric_limits<FT>::infinity();
+        for(int e = 0; e < 3; ++e) {
+          const int pe = triple_pairs_[k][e];
+          lb = (std::min)(lb, pair_lb_[pe] / FT(1 - 1e-9));
+        }
+      }
+      triple_lb_.push_back(FT(1 - 1e-9) * lb);
     }
+  }
+
+  // A simplex cannot give less than its smallest value plus its distance from x, which is at
+  // least sqrt(lambda_min(N)) times its Euclidean distance: those that cannot improve are skipped.
+  void evaluate_pair(std::size_t s, const internal::Packed_symmetric<FT, D>& N, FT scale, const FT* v,
+                     FT& best) const
+  {
+    const FT inf = std::numeric_limits<FT>::infinity();
+    const auto& p = stencil_.pairs[s];
+    FT vv[2] = {v[p[0]], v[p[1]]};
+    if(!(vv[0] < inf && vv[1] < inf)) return;
+    if((std::min)(vv[0], vv[1]) + (constant_ ? pair_lb_[s] : scale * pair_euclid_[s]) >= best) return;
+    FT qbuf[4];
+    const FT* q = qbuf;
+    if(constant_)
+      q = &pair_q_[4 * s];
+    else if(!internal::invert_gram_2(internal::bilinear<FT, D>(N, y_[p[0]], y_[p[0]]),
+                                     internal::bilinear<FT, D>(N, y_[p[0]], y_[p[1]]),
+                                     internal::bilinear<FT, D>(N, y_[p[1]], y_[p[1]]), qbuf))
+      return;
+    FT c;
+    if(internal::hopf_lax_simplex<FT, 2>(q, vv, c) && c < best) best = c;
+  }
+
+  // Returns true if the triple's interior solution was accepted: then no edge of it can do better.
+  bool evaluate_triple(std::size_t s, const internal::Packed_symmetric<FT, D>& N, FT scale, const FT* v,
+                       FT& best) const
+  {
+    const FT inf = std::numeric_limits<FT>::infinity();
+    const auto& t = stencil_.triples[s];
+    FT vv[3] = {v[t[0]], v[t[1]], v[t[2]]};
+    if(!(vv[0] < inf && vv[1] < inf && vv[2] < inf) ||
+       (std::min)({vv[0], vv[1], vv[2]}) + (constant_ ? triple_lb_[s] : scale * triple_euclid_[s]) >= best)
+      return false;
+    FT qbuf[9];
+    const FT* q = qbuf;
+    if(constant_)
+      q = &triple_q_[9 * s];
+    else {
+      FT gm[9];
+      for(int i = 0; i < 3; ++i)
+        for(int j = 0; j < 3; ++j)
+          gm[3 * i + j] = internal::bilinear<FT, D>(N, y_[t[i]], y_[t[j]]);
+      if(!internal::invert_gram_3(gm, qbuf)) return false;
+    }
+    FT c;
+    if(!internal::hopf_lax_simplex<FT, 3>(q, vv, c)) return false;
+    if(c < best) best = c;
+    return true;
+  }
+
+  // Bit i set if vertex i lies in a non-causal simplex for the dual tensor N.
+  std::uint32_t noncausal_vertices(const internal::Packed_symmetric<FT, D>& N) const
+  {
+    std::uint32_t mask = 0;
+    for(const auto& p : stencil_.pairs)
+      if(internal::bilinear<FT, D>(N, y_[p[0]], y_[p[1]]) < FT(0))  // Q_01 > 0 iff G_01 < 0
+        mask |= (std::uint32_t(1) << p[0]) | (std::uint32_t(1) << p[1]);
+    if constexpr(D == 3) {
+      for(const auto& t : stencil_.triples) {
+        FT gm[9], q[9];
+        for(int i = 0; i < 3; ++i)
+          for(int j = 0; j < 3; ++j)
+            gm[3 * i + j] = internal::bilinear<FT, D>(N, y_[t[i]], y_[t[j]]);
+        if(!internal::invert_gram_3(gm, q) || q[1] > FT(0) || q[2] > FT(0) || q[5] > FT(0))
+          mask |= (std::uint32_t(1) << t[0]) | (std::uint32_t(1) << t[1]) | (std::uint32_t(1) << t[2]);
+      }
+    }
+    return mask;
   }
 
   static FT segment_distance(const Coordinates& a, const Coordinates& b)
@@ -291,6 +468,16 @@ private:
   std::vector<Coordinates> y_;
   std::vector<std::ptrdiff_t> delta_;
   std::vector<std::uint8_t> interior_;
+  std::vector<std::uint8_t> border_code_;    // per (local slot, vertex): direction of the target block
+  std::vector<std::uint16_t> border_local_;  // per (local slot, vertex): slot in the target block
+  std::vector<int> opposite_;
+  std::vector<std::uint32_t> pair_mask_, triple_mask_;
+  std::vector<std::array<int, 3>> triple_pairs_;
+  std::vector<FT> triple_lb_;
+  std::uint32_t all_vertices_ = 0;
+  std::vector<std::vector<int>> vertex_pairs_, vertex_triples_;
+  std::uint32_t mask_const_ = 0;
+  std::vector<std::uint32_t> mask_;
   bool constant_ = false;
   internal::Packed_symmetric<FT, D> n_const_{};
   std::vector<internal::Packed_symmetric<FT, D>> n_;

@@ -209,26 +209,58 @@ private:
   }
 
   // One solve: the state arrays and the iteration.
+  //
+  // Per node: the values and labels of up to K labels (sorted), a bit mask `dirty` of the stencil
+  // vertices whose values changed since the node was last evaluated (the next evaluation only
+  // looks at the simplices that contain them, which is exact because values only decrease), and
+  // flags. As in the Fast Iterative Method, a node is ACTIVE while its value keeps changing; when
+  // it converges (its change is at most the tolerance) and it changed since it last told its
+  // dependents, those dependents are CHECKed: evaluated once, and activated if they improve.
+  // Propagating only converged values keeps early, poor values from flooding the domain.
+  //
+  // Blocks: an iteration processes the active blocks in parallel. A block writes only its own
+  // nodes (in next_*), reads other blocks from cur_* (their state at the start of the iteration),
+  // and leaves messages for other blocks in atomic words that are merged after the iteration.
+  // Each block's work thus depends only on the state at the start of the iteration: the result
+  // is the same for any number of threads.
   struct Run
   {
     enum : std::uint8_t { ABSENT = 0, FREE = 1, FROZEN = 2 };
+    enum : std::uint8_t { ACTIVE = 1, CHECK = 2, PENDING = 4 };
     static constexpr int max_slots = 4;
+    static constexpr std::size_t bs = Discretization::block_size;
 
     const Fast_iterative_method& fim;
     const Fim_options<FT>& opt;
     const Discretization& d;
     const Local_update& up;
     int K = 1;
+    bool single = false;  // one label and one slot: labels are not stored during the solve
+    int single_label = 0;
     std::size_t slots = 0, nblocks = 0;
-    static constexpr std::size_t bs = Discretization::block_size;
     std::vector<FT> cur_v, next_v;
     std::vector<std::int32_t> cur_l, next_l;
-    std::vector<std::uint8_t> state;
-    // dirty[n]: n must be updated (a neighbour changed); written only by n's block.
-    // incoming[n]: set by other blocks during an iteration, merged into dirty afterwards.
-    std::vector<std::uint8_t> dirty;
-    std::unique_ptr<std::atomic<std::uint8_t>[]> incoming;
-    std::unique_ptr<std::atomic<std::uint8_t>[]> mark;
+    static constexpr std::size_t words = (bs + 63) / 64;
+    std::vector<std::uint8_t> state, flags;
+    std::vector<std::uint32_t> dirty;
+    std::vector<std::uint64_t> work;  // per block, one bit per node that is ACTIVE or CHECK
+    std::unique_ptr<std::atomic<std::uint8_t>[]> mark;  // block listed for the next iteration
+
+    // What one block visit leaves for the serial phase after the iteration: the nodes it
+    // changed (to commit), its messages to nodes of other blocks, the blocks to list.
+    struct Message
+    {
+      Node_index node;
+      std::uint32_t dirty_bits;
+      bool check;
+    };
+    struct Visit
+    {
+      std::vector<Node_index> changed;
+      std::vector<Message> messages;
+      std::vector<std::uint32_t> blocks;
+      std::size_t updates = 0;
+    };
     std::vector<std::uint32_t> active;
     Fim_statistics stats;
     const FT inf = std::numeric_limits<FT>::infinity();
@@ -236,6 +268,13 @@ private:
     Run(const Fast_iterative_method& f, const Fim_options<FT>& o)
       : fim(f), opt(o), d(*f.d_), up(f.update_)
     {}
+
+    template <class T>
+    static void zero_atomics(std::unique_ptr<std::atomic<T>[]>& a, std::size_t n)
+    {
+      a.reset(new std::atomic<T>[n]);
+      for(std::size_t i = 0; i < n; ++i) a[i].store(0, std::memory_order_relaxed);
+    }
 
     void initialize()
     {
@@ -246,16 +285,17 @@ private:
       K = opt.label_slots > 0 ? opt.label_slots : (labels.size() > 1 ? 2 : 1);
       slots = d.number_of_slots();
       nblocks = d.number_of_blocks();
+      single = (K == 1 && labels.size() == 1);
+      single_label = labels.front();
       cur_v.assign(slots * K, inf);
-      cur_l.assign(slots * K, -1);
+      if(!single) cur_l.assign(slots * K, -1);
       state.assign(slots, ABSENT);
       for(std::size_t n = 0; n < slots; ++n)
         if(d.is_node(Node_index(n))) state[n] = FREE;
+      flags.assign(slots, 0);
       dirty.assign(slots, 0);
-      incoming.reset(new std::atomic<std::uint8_t>[slots]);
-      for(std::size_t n = 0; n < slots; ++n) incoming[n].store(0, std::memory_order_relaxed);
-      mark.reset(new std::atomic<std::uint8_t>[nblocks]);
-      for(std::size_t b = 0; b < nblocks; ++b) mark[b].store(0, std::memory_order_relaxed);
+      work.assign(nblocks * words, 0);
+      zero_atomics(mark, nblocks);
 
       std::vector<Node_index> frozen;
       auto set_source_value = [&](Node_index n, FT value, int label) {
@@ -264,14 +304,14 @@ private:
           state[n] = FROZEN;
           frozen.push_back(n);
         }
-        merge_slot(&cur_v[std::size_t(n) * K], &cur_l[std::size_t(n) * K], label, value);
+        if(single) cur_v[n] = (std::min)(cur_v[n], value);
+        else merge_slot(&cur_v[std::size_t(n) * K], &cur_l[std::size_t(n) * K], label, value);
       };
       for(const Source& s : fim.sources_) {
         if(s.is_node) {
           set_source_value(s.node, FT(0), s.label);
           continue;
         }
-        // A point on a node is that node's source (unless a ball is asked for).
         Node_index nearest = Discretization::null_node;
         FT nearest_d = inf;
         d.for_each_node_near(s.point, FT(0), [&](Node_index n, const Coordinates& disp) {
@@ -279,8 +319,8 @@ private:
           if(e < nearest_d) { nearest_d = e; nearest = n; }
         });
         CGAL_assertion(nearest != Discretization::null_node);
-        FT cell = cell_size(nearest, s.point);
-        if(nearest_d <= FT(1e-9) * cell && !(opt.initialization_radius > FT(0))) {
+        // A point on a node is that node's source (unless a ball is asked for).
+        if(nearest_d <= FT(1e-9) * cell_size(nearest, s.point) && !(opt.initialization_radius > FT(0))) {
           set_source_value(nearest, FT(0), s.label);
           continue;
         }
@@ -294,13 +334,14 @@ private:
       next_l = cur_l;
       Node_index ids[Local_update::max_vertices];
       for(Node_index n : frozen) {
-        activate(std::uint32_t(Discretization::block_of(n)));
         const int nv = up.gather(n, ids);
-        for(int i = 0; i < nv; ++i)
-          if(ids[i] != Discretization::null_node) {
-            activate(std::uint32_t(Discretization::block_of(ids[i])));
-            if(state[ids[i]] == FREE) dirty[ids[i]] = 1;
-          }
+        for(int i = 0; i < nv; ++i) {
+          const Node_index m = ids[i];
+          if(m == Discretization::null_node || state[m] != FREE) continue;
+          dirty[m] |= std::uint32_t(1) << up.reverse_index(i);
+          set_flags(m, flags[m] | CHECK);
+          list_block(std::uint32_t(Discretization::block_of(m)), active);
+        }
       }
       std::sort(active.begin(), active.end());
       for(std::uint32_t b : active) mark[b].store(0, std::memory_order_relaxed);
@@ -316,9 +357,18 @@ private:
       return s < inf ? s : FT(1);
     }
 
-    void activate(std::uint32_t b)
+    void set_flags(Node_index n, std::uint8_t f)
     {
-      if(mark[b].load(std::memory_order_relaxed) == 0 && mark[b].exchange(1) == 0) active.push_back(b);
+      flags[n] = f;
+      const std::size_t w = std::size_t(n) / 64;
+      const std::uint64_t bit = std::uint64_t(1) << (n % 64);
+      if(f & (ACTIVE | CHECK)) work[w] |= bit;
+      else work[w] &= ~bit;
+    }
+
+    void list_block(std::uint32_t b, std::vector<std::uint32_t>& out)
+    {
+      if(mark[b].load(std::memory_order_relaxed) == 0 && mark[b].exchange(1) == 0) out.push_back(b);
     }
 
     // Inserts (label, value) into the sorted slot list, keeping per label the smaller value.
@@ -356,14 +406,55 @@ private:
       return change;
     }
 
-    // Updates node n of block b; returns true if it changed by more than the tolerance.
-    template <class Marker>
-    bool update_node(Node_index n, std::size_t b, Marker& marker, std::size_t& pending)
+    // Evaluates node n of block b from the simplices touching the vertices in `changed`. On a
+    // decrease, records the changed vertex in the dirty masks of the dependents that may
+    // improve. Returns the decrease (0 if none; infinity if a label is new at n).
+    FT update_node(Node_index n, std::size_t b, std::uint32_t changed, Visit& visit)
     {
       Node_index ids[Local_update::max_vertices];
       FT vals[Local_update::max_vertices * max_slots];
       std::int32_t labs[Local_update::max_vertices * max_slots];
       const int nv = up.gather(n, ids);
+      FT* mv = &next_v[std::size_t(n) * K];
+      FT change(0);
+      if(single) {
+        // One source label, one slot: no labels to read or compare.
+        for(int i = 0; i < nv; ++i) {
+          const Node_index id = ids[i];
+          vals[i] = id == Discretization::null_node ? inf
+                    : (Discretization::block_of(id) == b ? next_v[id] : cur_v[id]);
+        }
+        const FT c = up.evaluate(n, vals, mv[0], changed);
+        if(!(c < mv[0] && c <= opt.stop_distance)) return FT(0);
+        change = mv[0] - c;
+        mv[0] = c;
+      } else {
+        change = update_general(n, b, nv, ids, vals, labs, changed);
+      }
+      if(!(change > FT(0))) return FT(0);
+      visit.changed.push_back(n);
+      // The stencil is symmetric: the nodes that read n are its stencil vertices. Those whose
+      // value is already below n's can only improve through a non-causal simplex.
+      const FT vn = mv[0];
+      for(int i = 0; i < nv; ++i) {
+        const Node_index m = ids[i];
+        if(m == Discretization::null_node || state[m] != FREE) continue;
+        const std::size_t nb = Discretization::block_of(m);
+        const FT* dv = (nb == b) ? &next_v[std::size_t(m) * K] : &cur_v[std::size_t(m) * K];
+        if(!(vn < dv[K - 1]) && !up.may_depend_downwind(m, i)) continue;
+        const std::uint32_t bit = std::uint32_t(1) << up.reverse_index(i);
+        if(nb == b)
+          dirty[m] |= bit;
+        else
+          visit.messages.push_back(Message{m, bit, false});
+      }
+      return change;
+    }
+
+    // The update with labels: read every slot of the stencil vertices.
+    FT update_general(Node_index n, std::size_t b, int nv, const Node_index* ids, FT* vals,
+                      std::int32_t* labs, std::uint32_t changed)
+    {
       for(int i = 0; i < nv; ++i) {
         const Node_index id = ids[i];
         if(id == Discretization::null_node) {
@@ -373,50 +464,56 @@ private:
         const bool own = Discretization::block_of(id) == b;
         const FT* sv = own ? &next_v[std::size_t(id) * K] : &cur_v[std::size_t(id) * K];
         const std::int32_t* sl = own ? &next_l[std::size_t(id) * K] : &cur_l[std::size_t(id) * K];
-        for(int k = 0; k < K; ++k) { vals[i * K + k] = sv[k]; labs[i * K + k] = sl[k]; }
+        if(K == 1) {  // (a runtime-length copy would become a memmove call)
+          vals[i] = sv[0];
+          labs[i] = sl[0];
+        } else {
+          for(int k = 0; k < K; ++k) { vals[i * K + k] = sv[k]; labs[i * K + k] = sl[k]; }
+        }
       }
       FT* mv = &next_v[std::size_t(n) * K];
       std::int32_t* ml = &next_l[std::size_t(n) * K];
       FT change(0);
-      if(K == 1) {
-        // Fast path: one label everywhere around n.
-        std::int32_t lab = -1;
-        bool mixed = false;
-        for(int i = 0; i < nv; ++i)
-          if(labs[i] >= 0) {
-            if(lab < 0) lab = labs[i];
-            else if(labs[i] != lab) { mixed = true; break; }
-          }
-        if(lab < 0) return false;
-        if(!mixed) {
-          FT c = up.evaluate(n, vals, mv[0]);
-          if(c < mv[0] && c <= opt.stop_distance) change = merge_slot(mv, ml, lab, c);
-        } else {
-          change = update_labels(n, nv, vals, labs, mv, ml);
+      std::int32_t lab = -1;
+      bool mixed = K > 1;
+      for(int i = 0; i < nv && !mixed; ++i)
+        if(labs[i] >= 0) {
+          if(lab < 0) lab = labs[i];
+          else if(labs[i] != lab) mixed = true;
         }
+      if(!mixed) {
+        // Fast path: one label around n and one slot.
+        if(lab < 0) return FT(0);
+        FT c = up.evaluate(n, vals, mv[0], changed);
+        if(c < mv[0] && c <= opt.stop_distance) change = merge_slot(mv, ml, lab, c);
       } else {
-        change = update_labels(n, nv, vals, labs, mv, ml);
+        change = update_labels(n, nv, vals, labs, mv, ml, changed);
       }
-      if(!(change > opt.tolerance)) return false;
-      // The stencil is symmetric: the nodes that read n are its stencil vertices.
+      return change;
+    }
+
+    // n converged after changing: its dependents are evaluated once (CHECK), in this block now,
+    // in other blocks at the next iteration.
+    void notify(Node_index n, std::size_t b, Visit& visit)
+    {
+      Node_index ids[Local_update::max_vertices];
+      const int nv = up.gather(n, ids);
       for(int i = 0; i < nv; ++i) {
-        const Node_index id = ids[i];
-        if(id == Discretization::null_node || state[id] != FREE) continue;
-        const std::size_t nb = Discretization::block_of(id);
+        const Node_index m = ids[i];
+        if(m == Discretization::null_node || state[m] != FREE) continue;
+        const std::size_t nb = Discretization::block_of(m);
         if(nb == b) {
-          if(!dirty[id]) { dirty[id] = 1; ++pending; }
+          if(dirty[m] && !(flags[m] & ACTIVE)) set_flags(m, flags[m] | CHECK);
         } else {
-          if(incoming[id].load(std::memory_order_relaxed) == 0) incoming[id].store(1, std::memory_order_relaxed);
-          marker(std::uint32_t(nb));
+          visit.messages.push_back(Message{m, 0, true});
         }
       }
-      return true;
     }
 
     // The general update: one evaluation per label present around n, each from that label's
     // values only.
     FT update_labels(Node_index n, int nv, const FT* vals, const std::int32_t* labs, FT* mv,
-                     std::int32_t* ml) const
+                     std::int32_t* ml, std::uint32_t changed) const
     {
       std::int32_t seen[Local_update::max_vertices * max_slots];
       int ns = 0;
@@ -441,37 +538,105 @@ private:
           if(ml[k] == lab) { bestl = mv[k]; present = true; }
         }
         if(!present && used == K) bestl = mv[K - 1];
-        FT c = up.evaluate(n, vv, bestl);
+        // A label new at n has never been evaluated here: look at all its simplices.
+        FT c = up.evaluate(n, vv, bestl, present ? changed : ~std::uint32_t(0));
         if(c < bestl && c <= opt.stop_distance) change = (std::max)(change, merge_slot(mv, ml, lab, c));
       }
       return change;
     }
 
-    template <class Marker>
-    void process_block(std::uint32_t b, Marker& marker, std::size_t& updates, bool& converged)
+    // One node of a pass: evaluate if its inputs changed, then apply the FIM rules.
+    void visit_node(Node_index n, std::size_t b, Visit& visit)
     {
-      const std::size_t first = std::size_t(b) * bs;
-      std::size_t pending = 0;
-      for(std::size_t i = 0; i < bs; ++i) pending += dirty[first + i];
-      for(int sweep = 0; sweep < opt.max_block_sweeps && pending > 0; ++sweep) {
-        const bool forward = (sweep % 2) == 0;
-        for(std::size_t i = 0; i < bs; ++i) {
-          const Node_index n = Node_index(first + (forward ? i : bs - 1 - i));
-          if(!dirty[n]) continue;
-          dirty[n] = 0;
-          --pending;
-          ++updates;
-          update_node(n, b, marker, pending);
-        }
+      std::uint8_t f = flags[n];
+      FT dec(0);
+      if(dirty[n]) {
+        const std::uint32_t changed = dirty[n];
+        dirty[n] = 0;
+        ++visit.updates;
+        dec = update_node(n, b, changed, visit);
+        if(dec > FT(0)) f |= PENDING;
       }
-      converged = (pending == 0);
+      if(f & ACTIVE) {
+        if(!(dec > opt.tolerance)) {  // converged
+          f &= std::uint8_t(~ACTIVE);
+          if(f & PENDING) {
+            f &= std::uint8_t(~PENDING);
+            set_flags(n, f);
+            notify(n, b, visit);
+            return;
+          }
+        }
+      } else {  // a check: activate if it improved
+        f &= std::uint8_t(~CHECK);
+        if(dec > FT(0)) f |= ACTIVE;
+      }
+      set_flags(n, f);
     }
 
-    void commit(std::uint32_t b)
+    void process_block(std::uint32_t b, Visit& visit)
     {
-      const std::size_t first = std::size_t(b) * bs * K, count = bs * K;
-      std::copy(next_v.begin() + first, next_v.begin() + first + count, cur_v.begin() + first);
-      std::copy(next_l.begin() + first, next_l.begin() + first + count, cur_l.begin() + first);
+      std::uint64_t* wb = &work[std::size_t(b) * words];
+      const std::size_t first = std::size_t(b) * bs;
+      auto busy = [&] {
+        for(std::size_t w = 0; w < words; ++w)
+          if(wb[w]) return true;
+        return false;
+      };
+      for(int pass = 0; pass < opt.max_block_sweeps && busy(); ++pass) {
+        // Alternate directions; visit the nodes with work in index order (bits set during the
+        // pass ahead of the current node are taken in the same pass).
+        if(pass % 2 == 0) {
+          for(std::size_t w = 0; w < words; ++w)
+            for(std::uint64_t done = 0;;) {
+              const std::uint64_t bits = wb[w] & ~done;
+              if(!bits) break;
+              const int k = __builtin_ctzll(bits);
+              done |= (std::uint64_t(2) << k) - 1;
+              visit_node(Node_index(first + 64 * w + k), b, visit);
+            }
+        } else {
+          for(std::size_t w = words; w-- > 0;)
+            for(std::uint64_t done = 0;;) {
+              const std::uint64_t bits = wb[w] & ~done;
+              if(!bits) break;
+              const int k = 63 - __builtin_clzll(bits);
+              done |= ~std::uint64_t(0) << k;
+              visit_node(Node_index(first + 64 * w + k), b, visit);
+            }
+        }
+      }
+      if(busy()) list_block(b, visit.blocks);
+    }
+
+    void commit(const Visit& visit)
+    {
+      for(Node_index n : visit.changed) {
+        const std::size_t first = std::size_t(n) * K;
+        if(single) {
+          cur_v[first] = next_v[first];
+        } else if(K == 1) {
+          cur_v[first] = next_v[first];
+          cur_l[first] = next_l[first];
+        } else {
+          for(int k = 0; k < K; ++k) {
+            cur_v[first + k] = next_v[first + k];
+            cur_l[first + k] = next_l[first + k];
+          }
+        }
+      }
+    }
+
+    // Delivers a visit's messages (serial phase: no block is running).
+    void deliver(Visit& visit)
+    {
+      for(const Message& m : visit.messages) {
+        dirty[m.node] |= m.dirty_bits;
+        if(m.check && dirty[m.node] && !(flags[m.node] & ACTIVE)) {
+          set_flags(m.node, flags[m.node] | CHECK);
+          list_block(std::uint32_t(Discretization::block_of(m.node)), visit.blocks);
+        }
+      }
     }
 
     void iterate()
@@ -489,67 +654,49 @@ private:
       iterate_impl();
     }
 
+    template <class F>
+    void for_each_index(std::size_t n, const F& f)
+    {
+#ifdef CGAL_LINKED_WITH_TBB
+      if constexpr(parallel) {
+        if(n > 1) {
+          tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+            for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+          });
+          return;
+        }
+      }
+#endif
+      for(std::size_t i = 0; i < n; ++i) f(i);
+    }
+
     void iterate_impl()
     {
-      std::vector<std::uint8_t> converged;
-      std::vector<std::size_t> updates;
+      std::vector<Visit> visits;
+      std::vector<std::uint32_t> next_active;
       while(!active.empty()) {
         if(stats.iterations >= opt.max_iterations) return;
         const std::size_t na = active.size();
-        converged.assign(na, 0);
-        updates.assign(na, 0);
-        std::vector<std::uint32_t> next_active;
-        auto run_one = [&](std::size_t i, std::vector<std::uint32_t>& out) {
-          auto marker = [&](std::uint32_t nb) {
-            if(mark[nb].load(std::memory_order_relaxed) == 0 && mark[nb].exchange(1) == 0) out.push_back(nb);
-          };
-          bool conv = false;
-          process_block(active[i], marker, updates[i], conv);
-          converged[i] = conv;
-          if(!conv) marker(active[i]);
-        };
-#ifdef CGAL_LINKED_WITH_TBB
-        if constexpr(parallel) {
-          tbb::enumerable_thread_specific<std::vector<std::uint32_t>> lists;
-          tbb::parallel_for(tbb::blocked_range<std::size_t>(0, na, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-            auto& out = lists.local();
-            for(std::size_t i = r.begin(); i != r.end(); ++i) run_one(i, out);
-          });
-          tbb::parallel_for(tbb::blocked_range<std::size_t>(0, na, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-            for(std::size_t i = r.begin(); i != r.end(); ++i) commit(active[i]);
-          });
-          for(auto& l : lists) next_active.insert(next_active.end(), l.begin(), l.end());
-        } else
-#endif
-        {
-          for(std::size_t i = 0; i < na; ++i) run_one(i, next_active);
-          for(std::size_t i = 0; i < na; ++i) commit(active[i]);
+        if(visits.size() < na) visits.resize(na);
+        for_each_index(na, [&](std::size_t i) {
+          Visit& v = visits[i];
+          v.changed.clear();
+          v.messages.clear();
+          v.blocks.clear();
+          v.updates = 0;
+          process_block(active[i], v);
+        });
+        for_each_index(na, [&](std::size_t i) { commit(visits[i]); });
+        next_active.clear();
+        for(std::size_t i = 0; i < na; ++i) {
+          deliver(visits[i]);
+          next_active.insert(next_active.end(), visits[i].blocks.begin(), visits[i].blocks.end());
+          stats.node_updates += visits[i].updates;
         }
-        // Hand the flags other blocks raised to the blocks of the next iteration.
-        auto merge_incoming = [&](std::uint32_t b) {
-          const std::size_t first = std::size_t(b) * bs;
-          for(std::size_t i = first; i < first + bs; ++i)
-            if(incoming[i].load(std::memory_order_relaxed)) {
-              incoming[i].store(0, std::memory_order_relaxed);
-              dirty[i] = 1;
-            }
-        };
-#ifdef CGAL_LINKED_WITH_TBB
-        if constexpr(parallel) {
-          tbb::parallel_for(tbb::blocked_range<std::size_t>(0, next_active.size(), 1),
-                            [&](const tbb::blocked_range<std::size_t>& r) {
-                              for(std::size_t i = r.begin(); i != r.end(); ++i) merge_incoming(next_active[i]);
-                            });
-        } else
-#endif
-        {
-          for(std::uint32_t b : next_active) merge_incoming(b);
-        }
-        for(std::size_t i = 0; i < na; ++i) stats.node_updates += updates[i];
-        stats.block_visits += na;
-        ++stats.iterations;
         std::sort(next_active.begin(), next_active.end());
         for(std::uint32_t b : next_active) mark[b].store(0, std::memory_order_relaxed);
+        stats.block_visits += na;
+        ++stats.iterations;
         active.swap(next_active);
         if(opt.progress) {
           Fim_progress p;
@@ -569,7 +716,7 @@ private:
       std::size_t reached = 0;
       for(std::size_t n = 0; n < slots; ++n) {
         values[n] = cur_v[n * K];
-        labels[n] = cur_l[n * K];
+        labels[n] = single ? (values[n] < inf ? single_label : -1) : cur_l[n * K];
         if(values[n] < inf) ++reached;
       }
       st.reached_nodes = reached;
