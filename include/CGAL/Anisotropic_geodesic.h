@@ -20,5 +20,6 @@
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
 #include <CGAL/Anisotropic_geodesic/compute_anisotropic_geodesic_distances.h>
+#include <CGAL/Anisotropic_geodesic/IO/write_vtk_image.h>
 
 #endif // CGAL_ANISOTROPIC_GEODESIC_H

@@ -9,6 +9,7 @@
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 
 #include <CGAL/assertions.h>
+#include <CGAL/number_utils.h>
 
 #include <Eigen/Core>
 

@@ -65,8 +65,18 @@ public:
   /// The largest number of stencil vertices this class accepts.
   static constexpr int max_vertices = 32;
 
-  /// The default stencil: `box_stencil<D>()` (8 neighbours in 2D, 26 in 3D).
-  static Stencil default_stencil() { return box_stencil<D>(); }
+  /*!
+  The default stencil: `wide_stencil_2()` (16 neighbours) in 2D, `box_stencil<3>()` (26
+  neighbours) in 3D. Measured on a constant tensor of speed ratio 10 rotated by 30 degrees
+  (`benchmark/Anisotropic_geodesic/bench_fim.cpp`), the 16-neighbour fan is four to five times
+  more accurate than the 8-neighbour one for about 1.3 times its cost per node, and the paper's
+  4 / 6 neighbour stencils are the least accurate (method notes, section 4).
+  */
+  static Stencil default_stencil()
+  {
+    if constexpr(D == 2) return wide_stencil_2();
+    else return box_stencil<3>();
+  }
 
   /*!
   Prepares the update of grid `g` for tensor field `m` with stencil `s`.
@@ -157,13 +167,16 @@ public:
       interior_[l] = in;
     }
 
+    double longest = 0;
+    for(const auto& y : y_) longest = (std::max)(longest, CGAL::to_double(y.norm()));
     constant_ = internal::Is_constant_tensor_field<TensorField>::value;
     if(constant_) {
       Eigen::Matrix<FT, D, D> M = m(Node_index(0), g.origin());
-      double lmax = 0;
+      double lmax = 0, lmin = 0;
       n_const_ = internal::pack<FT, D>(internal::checked_spd_inverse<FT, D>(
-          M, [] { return std::string("every node (constant field)"); }, &lmax));
+          M, [] { return std::string("every node (constant field)"); }, &lmax, &lmin));
       scale_const_ = FT(1) / CGAL::sqrt(FT(lmax));
+      max_step_ = longest / std::sqrt(lmin);
       build_constant_tables();
       mask_const_ = noncausal_vertices(n_const_);
     } else {
@@ -173,9 +186,11 @@ public:
       for(Node_index n = 0; n < Node_index(g.number_of_slots()); ++n) {
         if(!g.is_node(n)) continue;
         Eigen::Matrix<FT, D, D> M = m(n, g.coordinates(n));
-        double lmax = 0;
-        n_[n] = internal::pack<FT, D>(internal::checked_spd_inverse<FT, D>(M, [&] { return g.describe(n); }, &lmax));
+        double lmax = 0, lmin = 0;
+        n_[n] = internal::pack<FT, D>(
+            internal::checked_spd_inverse<FT, D>(M, [&] { return g.describe(n); }, &lmax, &lmin));
         scale_[n] = FT(1) / CGAL::sqrt(FT(lmax));
+        max_step_ = (std::max)(max_step_, longest / std::sqrt(lmin));
         mask_[n] = noncausal_vertices(n_[n]);
       }
     }
@@ -295,6 +310,10 @@ public:
   may lie below some of its vertex values. For causal simplices an accepted value is at least
   every vertex value, so the solver need not revisit `m`.
   */
+  /// An upper bound of the cost of one stencil step, over all nodes: how far above a node's
+  /// value the values it depends on through non-causal simplices can lie.
+  double max_step_cost() const { return max_step_; }
+
   /// The position of `n` among the stencil vertices of `ids[i]`, for `ids` written by `gather(n, ids)`.
   int reverse_index(int i) const { return opposite_[i]; }
 
@@ -482,6 +501,7 @@ private:
   internal::Packed_symmetric<FT, D> n_const_{};
   std::vector<internal::Packed_symmetric<FT, D>> n_;
   FT scale_const_ = FT(0);
+  double max_step_ = 0;
   std::vector<FT> scale_;  // 1 / sqrt(lambda_max(M)) = sqrt(lambda_min(N)) per node
   std::vector<FT> pair_euclid_, triple_euclid_, pair_lb_;
   std::vector<FT> vcost_, pair_q_, triple_q_;

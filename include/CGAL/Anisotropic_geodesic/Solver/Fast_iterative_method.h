@@ -12,6 +12,7 @@
 #include <CGAL/Anisotropic_geodesic/Solver/Hopf_lax_update.h>
 
 #include <CGAL/assertions.h>
+#include <CGAL/number_utils.h>
 #include <CGAL/tags.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
@@ -262,11 +263,19 @@ private:
       std::size_t updates = 0;
     };
     std::vector<std::uint32_t> active;
+    std::vector<std::pair<Node_index, int>> frozen_entries;  // (node, label) of source values, sorted
     Fim_statistics stats;
     const FT inf = std::numeric_limits<FT>::infinity();
+    // Values are computed up to `cutoff`, a little beyond the stop distance: through non-causal
+    // simplices a node below the stop distance can depend on neighbours above it. Nodes beyond
+    // the stop distance are reported unreached at the end.
+    FT cutoff;
 
     Run(const Fast_iterative_method& f, const Fim_options<FT>& o)
-      : fim(f), opt(o), d(*f.d_), up(f.update_)
+      : fim(f), opt(o), d(*f.d_), up(f.update_),
+        cutoff(o.stop_distance < std::numeric_limits<FT>::infinity()
+                   ? o.stop_distance + FT(2 * f.update_.max_step_cost())
+                   : o.stop_distance)
     {}
 
     template <class T>
@@ -299,11 +308,12 @@ private:
 
       std::vector<Node_index> frozen;
       auto set_source_value = [&](Node_index n, FT value, int label) {
-        if(value > opt.stop_distance) return;
+        if(value > cutoff) return;
         if(state[n] != FROZEN) {
           state[n] = FROZEN;
           frozen.push_back(n);
         }
+        frozen_entries.push_back({n, label});
         if(single) cur_v[n] = (std::min)(cur_v[n], value);
         else merge_slot(&cur_v[std::size_t(n) * K], &cur_l[std::size_t(n) * K], label, value);
       };
@@ -328,6 +338,7 @@ private:
           set_source_value(n, up.distance(nearest, disp), s.label);
         });
       }
+      std::sort(frozen_entries.begin(), frozen_entries.end());
       stats.nodes = d.number_of_nodes();
       stats.label_slots = K;
       next_v = cur_v;
@@ -337,7 +348,7 @@ private:
         const int nv = up.gather(n, ids);
         for(int i = 0; i < nv; ++i) {
           const Node_index m = ids[i];
-          if(m == Discretization::null_node || state[m] != FREE) continue;
+          if(m == Discretization::null_node || !updatable(m)) continue;
           dirty[m] |= std::uint32_t(1) << up.reverse_index(i);
           set_flags(m, flags[m] | CHECK);
           list_block(std::uint32_t(Discretization::block_of(m)), active);
@@ -355,6 +366,16 @@ private:
         if(m != n) s = (std::min)(s, (d.coordinates(m) - d.coordinates(n)).norm());
       });
       return s < inf ? s : FT(1);
+    }
+
+    // A source node keeps its source's value, but with several labels its other labels are
+    // computed as at any node (it must not block the other sources' fronts).
+    bool updatable(Node_index m) const { return state[m] == FREE || (!single && state[m] == FROZEN); }
+
+    bool is_frozen(Node_index n, std::int32_t label) const
+    {
+      return state[n] == FROZEN &&
+             std::binary_search(frozen_entries.begin(), frozen_entries.end(), std::make_pair(n, int(label)));
     }
 
     void set_flags(Node_index n, std::uint8_t f)
@@ -425,7 +446,7 @@ private:
                     : (Discretization::block_of(id) == b ? next_v[id] : cur_v[id]);
         }
         const FT c = up.evaluate(n, vals, mv[0], changed);
-        if(!(c < mv[0] && c <= opt.stop_distance)) return FT(0);
+        if(!(c < mv[0] && c <= cutoff)) return FT(0);
         change = mv[0] - c;
         mv[0] = c;
       } else {
@@ -438,7 +459,7 @@ private:
       const FT vn = mv[0];
       for(int i = 0; i < nv; ++i) {
         const Node_index m = ids[i];
-        if(m == Discretization::null_node || state[m] != FREE) continue;
+        if(m == Discretization::null_node || !updatable(m)) continue;
         const std::size_t nb = Discretization::block_of(m);
         const FT* dv = (nb == b) ? &next_v[std::size_t(m) * K] : &cur_v[std::size_t(m) * K];
         if(!(vn < dv[K - 1]) && !up.may_depend_downwind(m, i)) continue;
@@ -483,9 +504,9 @@ private:
         }
       if(!mixed) {
         // Fast path: one label around n and one slot.
-        if(lab < 0) return FT(0);
+        if(lab < 0 || is_frozen(n, lab)) return FT(0);
         FT c = up.evaluate(n, vals, mv[0], changed);
-        if(c < mv[0] && c <= opt.stop_distance) change = merge_slot(mv, ml, lab, c);
+        if(c < mv[0] && c <= cutoff) change = merge_slot(mv, ml, lab, c);
       } else {
         change = update_labels(n, nv, vals, labs, mv, ml, changed);
       }
@@ -500,7 +521,7 @@ private:
       const int nv = up.gather(n, ids);
       for(int i = 0; i < nv; ++i) {
         const Node_index m = ids[i];
-        if(m == Discretization::null_node || state[m] != FREE) continue;
+        if(m == Discretization::null_node || !updatable(m)) continue;
         const std::size_t nb = Discretization::block_of(m);
         if(nb == b) {
           if(dirty[m] && !(flags[m] & ACTIVE)) set_flags(m, flags[m] | CHECK);
@@ -524,6 +545,7 @@ private:
       FT vv[Local_update::max_vertices];
       for(int s = 0; s < ns; ++s) {
         const std::int32_t lab = seen[s];
+        if(is_frozen(n, lab)) continue;
         for(int i = 0; i < nv; ++i) {
           vv[i] = inf;
           for(int k = 0; k < K; ++k)
@@ -540,7 +562,7 @@ private:
         if(!present && used == K) bestl = mv[K - 1];
         // A label new at n has never been evaluated here: look at all its simplices.
         FT c = up.evaluate(n, vv, bestl, present ? changed : ~std::uint32_t(0));
-        if(c < bestl && c <= opt.stop_distance) change = (std::max)(change, merge_slot(mv, ml, lab, c));
+        if(c < bestl && c <= cutoff) change = (std::max)(change, merge_slot(mv, ml, lab, c));
       }
       return change;
     }
@@ -717,6 +739,10 @@ private:
       for(std::size_t n = 0; n < slots; ++n) {
         values[n] = cur_v[n * K];
         labels[n] = single ? (values[n] < inf ? single_label : -1) : cur_l[n * K];
+        if(values[n] > opt.stop_distance) {
+          values[n] = inf;
+          labels[n] = -1;
+        }
         if(values[n] < inf) ++reached;
       }
       st.reached_nodes = reached;

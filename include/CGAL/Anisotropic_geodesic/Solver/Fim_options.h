@@ -71,7 +71,11 @@ struct Fim_options
   /// is tight enough for the result to be the scheme's fixed point to about 1e-12.
   FT tolerance = FT(1e-12);
   /// Nodes whose value would exceed this stay unreached (value `+infinity`, label -1), and the
-  /// front stops there. Default: no limit.
+  /// front stops there (values are computed two stencil steps beyond it, then cut). Reached
+  /// values equal those of the unrestricted solve when the stencil's simplices are causal for
+  /// the metric (acute in `M^-1`); with strongly non-causal ones (the axis stencil under strong
+  /// anisotropy) a node near the stop front can depend on nodes farther than two steps beyond
+  /// it, and its value may then exceed the unrestricted one slightly. Default: no limit.
   FT stop_distance = std::numeric_limits<FT>::infinity();
   /// Cap on the outer iterations; when reached the solve stops with `converged == false`.
   std::size_t max_iterations = (std::numeric_limits<std::size_t>::max)();
@@ -87,8 +91,10 @@ struct Fim_options
   /// at the source. Zero (the default) initialises the cell's corners only; a fixed radius removes
   /// the `log(1/h)` error of point sources.
   FT initialization_radius = FT(0);
-  /// Gauss-Seidel sweeps of one block per iteration, at most (alternating directions).
-  int max_block_sweeps = 4;
+  /// Passes over the working nodes of a block per iteration, at most (alternating directions).
+  /// One pass (the default) gives the fewest updates per node; more passes need fewer
+  /// iterations, which can pay when blocks are many and small.
+  int max_block_sweeps = 1;
   /// Called after each iteration; return `false` to stop the solve.
   std::function<bool(const Fim_progress&)> progress;
 };

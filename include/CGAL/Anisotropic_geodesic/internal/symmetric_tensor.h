@@ -83,10 +83,11 @@ std::string matrix_to_string(const Eigen::Matrix<FT, D, D>& m)
 
 // Checks that m is finite, symmetric (to a relative 1e-10) and positive definite; returns its
 // inverse symmetrised. `where_f()` names the node for the error message.
-// If `largest_eigenvalue` is given, it receives the largest eigenvalue of m.
+// If given, `largest_eigenvalue` and `smallest_eigenvalue` receive those of m.
 template <class FT, int D, class Where>
 Eigen::Matrix<FT, D, D> checked_spd_inverse(const Eigen::Matrix<FT, D, D>& m, const Where& where_f,
-                                            double* largest_eigenvalue = nullptr)
+                                            double* largest_eigenvalue = nullptr,
+                                            double* smallest_eigenvalue = nullptr)
 {
   auto where = [&]() -> std::string { return where_f(); };
   double scale = 0;
@@ -121,6 +122,8 @@ Eigen::Matrix<FT, D, D> checked_spd_inverse(const Eigen::Matrix<FT, D, D>& m, co
   }
   if(largest_eigenvalue != nullptr)
     *largest_eigenvalue = lmax;
+  if(smallest_eigenvalue != nullptr)
+    *smallest_eigenvalue = lmin;
   Eigen::Matrix<FT, D, D> sym = FT(0.5) * (m + m.transpose());
   Eigen::Matrix<FT, D, D> inv = sym.inverse();
   return FT(0.5) * (inv + inv.transpose());

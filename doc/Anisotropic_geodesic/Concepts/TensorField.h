@@ -1,0 +1,66 @@
+/*!
+\ingroup PkgAnisotropicGeodesicConcepts
+\cgalConcept
+
+The concept `TensorField` describes the metric `M` of the equation
+\f$ \sqrt{\nabla g^T M \nabla g} = 1 \f$: a symmetric positive definite `D` x `D` tensor at each
+node of a discretization, expressed in the discretization's coordinates (for a parametric
+surface, the parameter-domain tensor \f$ M_{uv} \f$).
+
+The local update evaluates the field once per node, before the solver iterates, and checks
+every value: a tensor that is not finite or not symmetric positive definite makes the solver's
+constructor throw `CGAL::Anisotropic_geodesic::Invalid_input`, naming the node.
+
+\cgalHasModel `CGAL::Anisotropic_geodesic::Constant_tensor_field<Traits, D>`,
+`CGAL::Anisotropic_geodesic::Tensor_field_from_functor<Traits, D, F>`
+
+\sa `FimDiscretization`
+\sa `FimLocalUpdate`
+*/
+class TensorField
+{
+public:
+  /// \name Types
+  /// @{
+
+  /*!
+  The number type, the `FT` of the traits class.
+  */
+  typedef unspecified_type FT;
+
+  /*!
+  The tensor type, `Eigen::Matrix<FT, D, D>`.
+  */
+  typedef unspecified_type Matrix;
+
+  /*!
+  The coordinate type, `Eigen::Matrix<FT, D, 1>`: the discretization's `Coordinates`.
+  */
+  typedef unspecified_type Coordinates;
+
+  /// @}
+
+  /// \name Constants
+  /// @{
+
+  /*!
+  `true` if the field takes the same value everywhere: the local update then evaluates it once
+  (at the first node) and precomputes the geometry of its simplices. Optional: a field without
+  this member is treated as varying.
+  */
+  static constexpr bool is_constant = unspecified_value;
+
+  /// @}
+
+  /// \name Operations
+  /// @{
+
+  /*!
+  Returns the tensor at node `n` of coordinates `x` (a type convertible to `Matrix`).
+  `Node_index` is the node index type of the discretization.
+  */
+  template <class Node_index>
+  Matrix operator()(Node_index n, const Coordinates& x) const;
+
+  /// @}
+};

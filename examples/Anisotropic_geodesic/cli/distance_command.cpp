@@ -1,0 +1,104 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+
+// `anisotropic_geodesic distance`: options -> Plane_problem -> run_plane_problem -> a few lines
+// on stdout. Later domains (--surface, --implicit, --volume, --mesh) add their own problem type.
+
+#include "cli_error.h"
+#include "commands.h"
+#include "common_options.h"
+#include "output.h"
+#include "parse_arguments.h"
+#include "plane_problem.h"
+
+#include <iostream>
+
+namespace ag_cli {
+
+namespace {
+
+po::options_description distance_options()
+{
+  po::options_description domain("Domain and metric");
+  domain.add_options()
+    ("help,h", "print this help and exit")
+    ("plane", po::bool_switch(), "the plane (2D) or box (3D) domain, [-1,1]^d unless --extent")
+    ("grid", po::value<std::string>(), "grid nodes per axis: NxN or NUxNV (2D), NxNxN (3D); N >= 2")
+    ("extent", po::value<std::string>(), "a,b for every axis, or x0,x1,y0,y1[,z0,z1] (default -1,1)")
+    ("periodic", po::value<std::string>(), "periodic axes: x, y, xy, ... or none (default none); "
+                                           "a periodic axis of extent [a,b] has period b - a")
+    ("metric", po::value<std::string>(), "isotropic (default), or constant:m11=..,m12=..,m22=.. "
+                                         "(3D: m11,m12,m13,m22,m23,m33); unnamed entries are the identity's")
+    ("seed", po::value<std::vector<std::string>>(), "a seed x,y (3D: x,y,z); repeatable, seed i gets label i")
+    ("probe", po::value<std::vector<std::string>>(), "report the distance at x,y (3D: x,y,z); repeatable");
+  po::options_description output("Output");
+  output.add_options()("out", po::value<std::string>(), "output directory (created if needed)");
+  po::options_description all;
+  all.add(domain).add(solver_options()).add(output);
+  return all;
+}
+
+void print_help(std::ostream& os)
+{
+  os << "usage: anisotropic_geodesic distance --plane --grid NxN [--metric M] --seed x,y [--seed ...]\n"
+        "                                     [--probe x,y ...] --out DIR [options]\n\n"
+        "Computes the anisotropic geodesic distance sqrt(grad g^T M grad g) = 1 from the seeds and writes\n"
+        "DIR/summary.json, DIR/distance.vti (ParaView) and a PNG picture (distance.png; in 3D\n"
+        "distance_slice.png, the z slice through the first seed).\n\n"
+     << distance_options() << "\n"
+     << "example:\n"
+        "  anisotropic_geodesic distance --plane --metric constant:m11=1,m12=0.5,m22=2 --grid 101x101 \\\n"
+        "      --seed 0,0 --probe 0.5,0.25 --out out_plane\n";
+}
+
+Plane_problem read_plane_problem(const po::variables_map& vm)
+{
+  Plane_problem p;
+  p.sizes = parse_grid_sizes("grid", required_option(vm, "grid", "give the grid size, for instance --grid 101x101"));
+  p.dimension = int(p.sizes.size());
+  p.extent = parse_extent("extent", vm.count("extent") ? vm["extent"].as<std::string>() : "-1,1", p.dimension);
+  p.periodic = vm.count("periodic") ? parse_periodic_axes("periodic", vm["periodic"].as<std::string>(), p.dimension)
+                                    : std::vector<bool>(p.dimension, false);
+  p.metric_spec = vm.count("metric") ? vm["metric"].as<std::string>() : "isotropic";
+  p.metric = parse_constant_metric("metric", p.metric_spec, p.dimension);
+  for(const std::string& s : repeated_option(vm, "seed")) p.seeds.push_back(parse_point("seed", s, p.dimension));
+  for(const std::string& s : repeated_option(vm, "probe")) p.probes.push_back(parse_point("probe", s, p.dimension));
+  p.solver = read_solver_settings(vm, p.dimension);
+  return p;
+}
+
+void print_result(const Json& s, const std::string& dir)
+{
+  const auto& st = s["solver"];
+  std::cout << "distance: " << s["grid"]["nodes"] << " nodes, stencil " << st["stencil"].get<std::string>()
+            << ", " << st["iterations"] << " iterations, " << st["reached_nodes"] << " reached, "
+            << st["seconds"].get<double>() << " s" << (st["converged"].get<bool>() ? "" : " (NOT converged)") << "\n";
+  for(const auto& q : s["probes"])
+    std::cout << "probe " << q["at"].dump() << ": distance " << q["distance"].dump()
+              << (q.contains("exact") ? ", exact " + q["exact"].dump() : "") << "\n";
+  for(const auto& f : s["files"]) std::cout << "wrote " << join_path(dir, f.get<std::string>()) << "\n";
+}
+
+} // namespace
+
+int run_distance(const Invocation& in)
+{
+  const po::variables_map vm = parse_options(in.args, distance_options());
+  if(vm.count("help")) {
+    print_help(std::cout);
+    return 0;
+  }
+  if(!vm["plane"].as<bool>())
+    throw Usage_error("missing domain: give --plane (the only domain of this version)");
+  const Plane_problem p = read_plane_problem(vm);
+  Output_target out;
+  out.directory = required_option(vm, "out", "give the output directory, for instance --out result");
+  out.command_line = in.command_line;
+  const Json summary = run_plane_problem(p, out);
+  print_result(summary, out.directory);
+  return 0;
+}
+
+} // namespace ag_cli

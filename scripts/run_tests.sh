@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Builds everything (library checks, tests, examples, command line, benchmarks,
+# documentation check) in build/ and runs the whole CTest suite.
+#   bash scripts/run_tests.sh            # from anywhere
+#   BUILD_DIR=build-asan AG_CMAKE_ARGS="-DAG_SANITIZE=ON" bash scripts/run_tests.sh
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+ROOT=$(pwd)
+BUILD_DIR=${BUILD_DIR:-build}
+JOBS=${JOBS:-2}
+
+bash scripts/install_dependencies.sh
+
+# shellcheck disable=SC2086
+cmake -S "$ROOT" -B "$BUILD_DIR" \
+  -DCMAKE_BUILD_TYPE=Release \
+  -DAG_BUILD_TESTS=ON \
+  -DAG_BUILD_EXAMPLES=ON \
+  -DAG_BUILD_BENCHMARKS=ON \
+  ${AG_CMAKE_ARGS:-}
+
+cmake --build "$BUILD_DIR" -j "$JOBS"
+
+ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" --timeout 600 --no-tests=error
