@@ -35,7 +35,7 @@ Node `(i_0, ..., i_{D-1})` sits at `origin + (i_0 h_0, ..., i_{D-1} h_{D-1})`. A
 axis of `n` nodes has period `n h`: node `n - 1` is followed by node `0`, and no seam node is
 duplicated.
 
-Storage is organised in *blocks*: square (2D, 16 x 16) or cubic (3D, 8 x 8 x 8) bricks of
+Storage is organised in *blocks*: square (2D, 32 x 32) or cubic (3D, 8 x 8 x 8) bricks of
 nodes. Only bricks that hold at least one node are allocated, so memory is proportional to
 the number of nodes used (plus one 32-bit entry per brick of the bounding grid), and a
 thin band inside a large bounding grid stays small. Node indices are *slots*: block
@@ -71,7 +71,7 @@ public:
   /// The dimension of the grid.
   static constexpr int dimension = D;
   /// log2 of the side of a block.
-  static constexpr int block_bits = (D == 2) ? 4 : 3;
+  static constexpr int block_bits = (D == 2) ? 5 : 3;
   /// The number of nodes along each side of a block.
   static constexpr int block_side = 1 << block_bits;
   /// The number of slots in a block.

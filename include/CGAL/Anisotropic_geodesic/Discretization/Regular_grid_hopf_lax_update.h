@@ -269,7 +269,12 @@ public:
     std::uint64_t covered[2] = {0, 0};
     auto cover = [&](int k) { covered[k >> 6] |= std::uint64_t(1) << (k & 63); };
     auto is_covered = [&](int k) { return (covered[k >> 6] >> (k & 63)) & 1u; };
-    const bool few = __builtin_popcount(changed) * 4 < nv;
+    // Fewer than a quarter of the vertices changed? (Counted by clearing bits: no popcnt needed.)
+    bool few = true;
+    {
+      int count = 0;
+      for(std::uint32_t bits = changed; bits && few; bits &= bits - 1) few = ++count * 4 < nv;
+    }
     if constexpr(D == 3) {
       auto triple = [&](std::size_t s) {
         if(evaluate_triple(s, N, scale, v, best))
@@ -283,7 +288,8 @@ public:
             if(!(triple_mask_[s] & earlier)) triple(std::size_t(s));
         }
       } else {
-        for(std::size_t s = 0; s < stencil_.triples.size(); ++s)
+        const std::size_t nt = triple_mask_.size();
+        for(std::size_t s = 0; s < nt; ++s)
           if(triple_mask_[s] & changed) triple(s);
       }
     }
@@ -296,7 +302,8 @@ public:
           if(!(pair_mask_[s] & earlier) && !is_covered(s)) evaluate_pair(std::size_t(s), N, scale, v, best);
       }
     } else {
-      for(std::size_t s = 0; s < stencil_.pairs.size(); ++s)
+      const std::size_t np = pair_mask_.size();
+      for(std::size_t s = 0; s < np; ++s)
         if((pair_mask_[s] & changed) && !is_covered(int(s))) evaluate_pair(s, N, scale, v, best);
     }
     return best;

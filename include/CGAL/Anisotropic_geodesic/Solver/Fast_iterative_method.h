@@ -430,12 +430,10 @@ private:
     // Evaluates node n of block b from the simplices touching the vertices in `changed`. On a
     // decrease, records the changed vertex in the dirty masks of the dependents that may
     // improve. Returns the decrease (0 if none; infinity if a label is new at n).
-    FT update_node(Node_index n, std::size_t b, std::uint32_t changed, Visit& visit)
+    FT update_node(Node_index n, std::size_t b, std::uint32_t changed, const Node_index* ids, int nv, Visit& visit)
     {
-      Node_index ids[Local_update::max_vertices];
       FT vals[Local_update::max_vertices * max_slots];
       std::int32_t labs[Local_update::max_vertices * max_slots];
-      const int nv = up.gather(n, ids);
       FT* mv = &next_v[std::size_t(n) * K];
       FT change(0);
       if(single) {
@@ -515,10 +513,8 @@ private:
 
     // n converged after changing: its dependents are evaluated once (CHECK), in this block now,
     // in other blocks at the next iteration.
-    void notify(Node_index n, std::size_t b, Visit& visit)
+    void notify(std::size_t b, const Node_index* ids, int nv, Visit& visit)
     {
-      Node_index ids[Local_update::max_vertices];
-      const int nv = up.gather(n, ids);
       for(int i = 0; i < nv; ++i) {
         const Node_index m = ids[i];
         if(m == Discretization::null_node || !updatable(m)) continue;
@@ -571,12 +567,15 @@ private:
     void visit_node(Node_index n, std::size_t b, Visit& visit)
     {
       std::uint8_t f = flags[n];
+      Node_index ids[Local_update::max_vertices];
+      int nv = 0;
+      if(dirty[n] || (f & (ACTIVE | PENDING)) == (ACTIVE | PENDING)) nv = up.gather(n, ids);
       FT dec(0);
       if(dirty[n]) {
         const std::uint32_t changed = dirty[n];
         dirty[n] = 0;
         ++visit.updates;
-        dec = update_node(n, b, changed, visit);
+        dec = update_node(n, b, changed, ids, nv, visit);
         if(dec > FT(0)) f |= PENDING;
       }
       if(f & ACTIVE) {
@@ -585,7 +584,7 @@ private:
           if(f & PENDING) {
             f &= std::uint8_t(~PENDING);
             set_flags(n, f);
-            notify(n, b, visit);
+            notify(b, ids, nv, visit);
             return;
           }
         }
