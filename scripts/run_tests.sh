@@ -8,6 +8,9 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 ROOT=$(pwd)
 BUILD_DIR=${BUILD_DIR:-build}
 JOBS=${JOBS:-2}
+# ccache (used when installed): paths below the checkout are hashed relative to it, so that
+# another clone of the repository reuses the cache.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$ROOT}
 
 bash scripts/install_dependencies.sh
 

@@ -107,7 +107,9 @@ TEST(RegularGrid, FullGrid2dIndexing)
   EXPECT_EQ(g.number_of_nodes(), 37u * 21u);
   EXPECT_GE(g.number_of_slots(), g.number_of_nodes());
   EXPECT_EQ(g.number_of_slots(), g.number_of_blocks() * Grid2::block_size);
-  EXPECT_EQ(g.number_of_blocks(), 3u * 2u);  // 16 x 16 bricks
+  // Every brick of the bounding grid holds a node of a full grid.
+  const std::size_t bs2 = Grid2::block_side;
+  EXPECT_EQ(g.number_of_blocks(), ((37 + bs2 - 1) / bs2) * ((21 + bs2 - 1) / bs2));
   std::set<Grid2::Node_index> seen;
   for(int i = 0; i < 37; ++i)
     for(int j = 0; j < 21; ++j) {
@@ -165,7 +167,8 @@ TEST(RegularGrid, FullGrid3dIndexingAndWrap)
 {
   const Grid3 g({9, 10, 11}, {0.1, 0.2, 0.3}, Vec3(1, 2, 3), {false, true, true});
   EXPECT_EQ(g.number_of_nodes(), 990u);
-  EXPECT_EQ(g.number_of_blocks(), 2u * 2u * 2u);  // 8^3 bricks
+  const std::size_t bs3 = Grid3::block_side;
+  EXPECT_EQ(g.number_of_blocks(), ((9 + bs3 - 1) / bs3) * ((10 + bs3 - 1) / bs3) * ((11 + bs3 - 1) / bs3));
   for(int i = 0; i < 9; ++i)
     for(int j = 0; j < 10; ++j)
       for(int k = 0; k < 11; ++k) {
@@ -196,8 +199,18 @@ TEST(RegularGrid, SparseSubset)
       }
     }
   EXPECT_EQ(g.number_of_nodes(), expected);
-  // The four corner bricks hold no node of the disc: 12 of 16 bricks allocated.
-  EXPECT_EQ(g.number_of_blocks(), 12u);
+  // Only the bricks that hold a node of the disc are allocated.
+  const int bs = Grid2::block_side;
+  std::size_t bricks = 0;
+  for(int bi = 0; bi < 64; bi += bs)
+    for(int bj = 0; bj < 64; bj += bs) {
+      bool any = false;
+      for(int i = bi; i < (std::min)(bi + bs, 64); ++i)
+        for(int j = bj; j < (std::min)(bj + bs, 64); ++j) any = any || keep({i, j});
+      bricks += any;
+    }
+  EXPECT_EQ(g.number_of_blocks(), bricks);
+  EXPECT_EQ(g.number_of_slots(), bricks * Grid2::block_size);
   // Neighbours outside the subset are missing.
   // Column 31: (31 - 31.5)^2 + (j - 31.5)^2 <= 400 first holds at j = 12.
   EXPECT_EQ(g.node({31, 11}), Grid2::null_node);
@@ -405,8 +418,8 @@ TEST(Stencils, InvalidStencilsRejected)
   AG::Grid_stencil<2> e;
   AG_EXPECT_INVALID(Update(g, tf, e), "stencil");
   AG::Grid_stencil<2> w;
-  w.vertices = {{9, 0}, {-9, 0}};
-  w.radius = 9;
+  w.vertices = {{Grid2::block_side, 0}, {-Grid2::block_side, 0}};
+  w.radius = Grid2::block_side;
   AG_EXPECT_INVALID(Update(g, tf, w), "too wide");
 }
 

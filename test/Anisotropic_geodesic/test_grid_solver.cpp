@@ -915,7 +915,7 @@ TEST(Threads, SameResultForAnyThreadCount3d)
 
 // x periodic on [0, P), P = N h (no seam node), y not periodic. A node source at i0 = 1 (near
 // the left edge). The distance of a constant tensor is the closed form of the nearest image.
-// The sizes are deliberately not multiples of the solver's block side (16 in 2D).
+// The sizes are deliberately not multiples of the grid's block side (a power of 2).
 TEST(Periodic, WrapThroughTheSeam2d)
 {
   const int nx = 50, ny = 21;
@@ -1009,8 +1009,12 @@ TEST(Periodic, PointSourceStraddlingTheSeam)
 
 // ================================================================== 6. stop distance, cap, callback
 
-// Solves from one point source with and without a stop distance and compares.
-void check_stop_distance(const Mat2& m, const AG::Grid_stencil<2>& s, double stop)
+// Solves from one point source with and without a stop distance and compares. With `exact`,
+// reached values must equal the unrestricted ones. Otherwise (non-causal simplices, documented in
+// Fim_options::stop_distance: a node can depend on larger values cut off beyond the stop) they
+// must be upper bounds of them, within a quarter of one cell's largest cost
+// h sqrt(lambda_max(M^-1)), far below the scheme's own error.
+void check_stop_distance(const Mat2& m, const AG::Grid_stencil<2>& s, double stop, bool exact = true)
 {
   SCOPED_TRACE("stencil " + s.name);
   const Grid2 g = cube_grid<2>(81, 1.0);
@@ -1035,15 +1039,15 @@ void check_stop_distance(const Mat2& m, const AG::Grid_stencil<2>& s, double sto
       // Reached nodes carry the unrestricted value: 1e-10 for two fixed points reached to
       // the solver tolerance (1e-12 per update).
       const double d = std::abs(part.value(n) - full.value(n));
+      EXPECT_GE(part.value(n), full.value(n) - 1e-10) << g.describe(n);
       max_diff = (std::max)(max_diff, d);
-      if(d > 1e-10) ++differ;
+      if(d > (exact ? 1e-10 : 0.25 * h * std::sqrt(lmax_dual))) ++differ;
     } else {
       ++beyond;
       EXPECT_EQ(part.label(n), -1);
       EXPECT_EQ(part.value(n), inf);
-      // Unreached nodes lie beyond the stop distance, or so close to it that losing the
-      // larger neighbours beyond the cut raised them above it: within one cell's largest
-      // cost h sqrt(lambda_max(M^-1)) below it.
+      // Unreached nodes lie beyond the stop distance, or (non-causal stencils) so close to it
+      // that losing the larger neighbours beyond the cut raised them above it.
       EXPECT_GT(full.value(n), stop - h * std::sqrt(lmax_dual)) << g.describe(n);
     }
   }
@@ -1070,8 +1074,11 @@ TEST(Stopping, StopDistanceAxisStencilIsotropic)
 // cutting the front at the stop distance can change the values just below it.
 TEST(Stopping, StopDistanceNonCausalStencils)
 {
-  check_stop_distance(rotated_2(30, 1, 0.1), AG::axis_stencil<2>(), 0.8);
-  check_stop_distance(rotated_2(30, 1, 0.01), AG::axis_stencil<2>(), 1.5);
+  // Measured differences: axis 0.0126 (ratio 3.16) and 0.0035 (ratio 10), 8 neighbours 2.7e-9,
+  // 16 neighbours 0.
+  check_stop_distance(rotated_2(30, 1, 0.1), AG::axis_stencil<2>(), 0.8, false);
+  check_stop_distance(rotated_2(30, 1, 0.01), AG::axis_stencil<2>(), 1.5, false);
+  check_stop_distance(rotated_2(30, 1, 0.01), AG::box_stencil<2>(), 1.5, false);
   check_stop_distance(rotated_2(30, 1, 0.01), default_stencil<2>(), 1.5);
   check_stop_distance(rotated_2(30, 1, 0.01), AG::wide_stencil_2(), 1.5);
 }

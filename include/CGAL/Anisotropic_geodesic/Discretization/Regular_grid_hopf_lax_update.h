@@ -317,6 +317,14 @@ public:
   may lie below some of its vertex values. For causal simplices an accepted value is at least
   every vertex value, so the solver need not revisit `m`.
   */
+  /// Whether vertex `j` of node `m`'s stencil lies in a simplex that is not causal for `m`'s
+  /// metric (so that `m` may depend on it even where its value is larger than `m`'s).
+  bool is_noncausal_vertex(Node_index m, int j) const
+  {
+    const std::uint32_t mask = constant_ ? mask_const_ : mask_[m];
+    return (mask >> j) & 1u;
+  }
+
   /// An upper bound of the cost of one stencil step, over all nodes: how far above a node's
   /// value the values it depends on through non-causal simplices can lie.
   double max_step_cost() const { return max_step_; }
@@ -367,6 +375,9 @@ private:
       CGAL_assertion(ok);
       CGAL_USE(ok);
       pair_q_.insert(pair_q_.end(), q, q + 4);
+      pair_q_.push_back(q[0] + q[1]);
+      pair_q_.push_back(q[2] + q[3]);
+      pair_q_.push_back(q[0] + q[1] + q[2] + q[3]);
     }
     for(std::size_t k = 0; k < stencil_.triples.size(); ++k) {
       const auto& t = stencil_.triples[k];
@@ -378,6 +389,13 @@ private:
       CGAL_assertion(ok);
       CGAL_USE(ok);
       triple_q_.insert(triple_q_.end(), q, q + 9);
+      FT rows[3], all(0);
+      for(int i = 0; i < 3; ++i) {
+        rows[i] = q[3 * i] + q[3 * i + 1] + q[3 * i + 2];
+        all += rows[i];
+      }
+      triple_q_.insert(triple_q_.end(), rows, rows + 3);
+      triple_q_.push_back(all);
       // Exact N-distance from x to the triangle: the minimiser of lambda^T G lambda on the
       // simplex is Q 1 / (1^T Q 1) when that is non-negative, else it lies on an edge.
       FT q1[3], a(0);
@@ -409,16 +427,18 @@ private:
     FT vv[2] = {v[p[0]], v[p[1]]};
     if(!(vv[0] < inf && vv[1] < inf)) return;
     if((std::min)(vv[0], vv[1]) + (constant_ ? pair_lb_[s] : scale * pair_euclid_[s]) >= best) return;
-    FT qbuf[4];
-    const FT* q = qbuf;
-    if(constant_)
-      q = &pair_q_[4 * s];
-    else if(!internal::invert_gram_2(internal::bilinear<FT, D>(N, y_[p[0]], y_[p[0]]),
-                                     internal::bilinear<FT, D>(N, y_[p[0]], y_[p[1]]),
-                                     internal::bilinear<FT, D>(N, y_[p[1]], y_[p[1]]), qbuf))
-      return;
     FT c;
-    if(internal::hopf_lax_simplex<FT, 2>(q, vv, c) && c < best) best = c;
+    if(constant_) {
+      const FT* q = &pair_q_[7 * s];
+      if(internal::hopf_lax_simplex<FT, 2>(q, q + 4, q[6], vv, c) && c < best) best = c;
+      return;
+    }
+    FT qbuf[4];
+    if(!internal::invert_gram_2(internal::bilinear<FT, D>(N, y_[p[0]], y_[p[0]]),
+                                internal::bilinear<FT, D>(N, y_[p[0]], y_[p[1]]),
+                                internal::bilinear<FT, D>(N, y_[p[1]], y_[p[1]]), qbuf))
+      return;
+    if(internal::hopf_lax_simplex<FT, 2>(qbuf, vv, c) && c < best) best = c;
   }
 
   // Returns true if the triple's interior solution was accepted: then no edge of it can do better.
@@ -431,19 +451,18 @@ private:
     if(!(vv[0] < inf && vv[1] < inf && vv[2] < inf) ||
        (std::min)({vv[0], vv[1], vv[2]}) + (constant_ ? triple_lb_[s] : scale * triple_euclid_[s]) >= best)
       return false;
-    FT qbuf[9];
-    const FT* q = qbuf;
-    if(constant_)
-      q = &triple_q_[9 * s];
-    else {
-      FT gm[9];
+    FT c;
+    if(constant_) {
+      const FT* q = &triple_q_[13 * s];
+      if(!internal::hopf_lax_simplex<FT, 3>(q, q + 9, q[12], vv, c)) return false;
+    } else {
+      FT gm[9], qbuf[9];
       for(int i = 0; i < 3; ++i)
         for(int j = 0; j < 3; ++j)
           gm[3 * i + j] = internal::bilinear<FT, D>(N, y_[t[i]], y_[t[j]]);
       if(!internal::invert_gram_3(gm, qbuf)) return false;
+      if(!internal::hopf_lax_simplex<FT, 3>(qbuf, vv, c)) return false;
     }
-    FT c;
-    if(!internal::hopf_lax_simplex<FT, 3>(q, vv, c)) return false;
     if(c < best) best = c;
     return true;
   }

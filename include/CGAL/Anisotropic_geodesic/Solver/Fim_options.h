@@ -73,9 +73,10 @@ struct Fim_options
   /// Nodes whose value would exceed this stay unreached (value `+infinity`, label -1), and the
   /// front stops there (values are computed two stencil steps beyond it, then cut). Reached
   /// values equal those of the unrestricted solve when the stencil's simplices are causal for
-  /// the metric (acute in `M^-1`); with strongly non-causal ones (the axis stencil under strong
-  /// anisotropy) a node near the stop front can depend on nodes farther than two steps beyond
-  /// it, and its value may then exceed the unrestricted one slightly. Default: no limit.
+  /// the metric (acute in `M^-1`; measured exact for the default stencils up to speed ratio 10).
+  /// With non-causal ones (the axis stencil, or the 8-neighbour one, under strong anisotropy)
+  /// a node can depend on larger values cut off beyond the stop: its value is then an upper
+  /// bound of the unrestricted one (measured within a quarter of one cell's cost). Default: no limit.
   FT stop_distance = std::numeric_limits<FT>::infinity();
   /// Cap on the outer iterations; when reached the solve stops with `converged == false`.
   std::size_t max_iterations = (std::numeric_limits<std::size_t>::max)();

@@ -30,25 +30,23 @@ namespace internal {
 //
 // Q is given as a full row-major m x m array. Returns false when the minimiser is not
 // interior (or the quadratic has no real root); `out` is then untouched.
+// `q1` holds the row sums of Q and `a` their sum (1^T Q 1); they depend on the simplex and the
+// metric only, so callers with a constant metric precompute them.
 template <class FT, int m>
-inline bool hopf_lax_simplex(const FT* Q, const FT* v, FT& out)
+inline bool hopf_lax_simplex(const FT* Q, const FT* q1, FT a, const FT* v, FT& out)
 {
   FT vmin = v[0];
   for(int i = 1; i < m; ++i)
     vmin = (std::min)(vmin, v[i]);
-  FT w[m], q1[m], qw[m];
+  FT w[m], qw[m];
   for(int i = 0; i < m; ++i)
     w[i] = v[i] - vmin;  // subtract the smallest value: keeps the digits of the root
-  FT a(0), b(0), c(0);
+  FT b(0), c(0);
   for(int i = 0; i < m; ++i) {
-    FT s1(0), sw(0);
-    for(int j = 0; j < m; ++j) {
-      s1 += Q[i * m + j];
+    FT sw(0);
+    for(int j = 0; j < m; ++j)
       sw += Q[i * m + j] * w[j];
-    }
-    q1[i] = s1;
     qw[i] = sw;
-    a += s1;
     b += sw;
     c += w[i] * sw;
   }
@@ -63,6 +61,21 @@ inline bool hopf_lax_simplex(const FT* Q, const FT* v, FT& out)
       return false;
   out = vmin + t;
   return true;
+}
+
+// The same with the row sums computed here.
+template <class FT, int m>
+inline bool hopf_lax_simplex(const FT* Q, const FT* v, FT& out)
+{
+  FT q1[m], a(0);
+  for(int i = 0; i < m; ++i) {
+    FT s1(0);
+    for(int j = 0; j < m; ++j)
+      s1 += Q[i * m + j];
+    q1[i] = s1;
+    a += s1;
+  }
+  return hopf_lax_simplex<FT, m>(Q, q1, a, v, out);
 }
 
 // Inverse of a symmetric positive definite 2x2 or 3x3 Gram matrix, full row-major storage.
