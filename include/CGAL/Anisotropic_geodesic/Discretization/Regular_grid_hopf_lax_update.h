@@ -317,14 +317,6 @@ public:
   may lie below some of its vertex values. For causal simplices an accepted value is at least
   every vertex value, so the solver need not revisit `m`.
   */
-  /// Whether vertex `j` of node `m`'s stencil lies in a simplex that is not causal for `m`'s
-  /// metric (so that `m` may depend on it even where its value is larger than `m`'s).
-  bool is_noncausal_vertex(Node_index m, int j) const
-  {
-    const std::uint32_t mask = constant_ ? mask_const_ : mask_[m];
-    return (mask >> j) & 1u;
-  }
-
   /// An upper bound of the cost of one stencil step, over all nodes: how far above a node's
   /// value the values it depends on through non-causal simplices can lie.
   double max_step_cost() const { return max_step_; }
