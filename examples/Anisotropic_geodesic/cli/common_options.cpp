@@ -15,7 +15,7 @@ po::options_description solver_options()
   po::options_description d("Solver");
   d.add_options()
     ("stencil", po::value<std::string>(), "local-update stencil: 4, 8 or 16 in 2D; 6 or 26 in 3D "
-                                          "(default: the library's, 8 in 2D and 26 in 3D)")
+                                          "(default: the library's, 16 in 2D and 26 in 3D)")
     ("threads", po::value<std::string>(), "threads, 0 for every core (default 0); the result does not depend on it")
     ("tolerance", po::value<std::string>(), "convergence tolerance of the FIM, in distance units (default 1e-12)")
     ("stop-distance", po::value<std::string>(), "leave nodes farther than this unreached (default: no limit)")

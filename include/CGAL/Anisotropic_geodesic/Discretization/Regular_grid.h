@@ -56,6 +56,7 @@ class Regular_grid
 public:
   /// \name Types
   /// @{
+
   /// The number type.
   typedef typename Traits::FT FT;
   /// Index of a node slot.
@@ -117,6 +118,7 @@ public:
 
   /// \name Access
   /// @{
+
   /// The number of nodes along each axis of the bounding grid.
   const Grid_index& sizes() const { return sizes_; }
   /// The spacing along each axis.

@@ -309,6 +309,13 @@ public:
     return best;
   }
 
+  /// An upper bound of the cost of one stencil step, over all nodes: how far above a node's
+  /// value the values it depends on through non-causal simplices can lie.
+  double max_step_cost() const { return max_step_; }
+
+  /// The position of `n` among the stencil vertices of `ids[i]`, for `ids` written by `gather(n, ids)`.
+  int reverse_index(int i) const { return opposite_[i]; }
+
   /*!
   Whether the update of `m = ids[i]`, with `ids` written by `gather(n, ids)`, can be lowered by a
   new value of `n` that is not below the value of `m`. That happens only through a simplex of
@@ -317,13 +324,6 @@ public:
   may lie below some of its vertex values. For causal simplices an accepted value is at least
   every vertex value, so the solver need not revisit `m`.
   */
-  /// An upper bound of the cost of one stencil step, over all nodes: how far above a node's
-  /// value the values it depends on through non-causal simplices can lie.
-  double max_step_cost() const { return max_step_; }
-
-  /// The position of `n` among the stencil vertices of `ids[i]`, for `ids` written by `gather(n, ids)`.
-  int reverse_index(int i) const { return opposite_[i]; }
-
   bool may_depend_downwind(Node_index m, int i) const
   {
     const std::uint32_t mask = constant_ ? mask_const_ : mask_[m];

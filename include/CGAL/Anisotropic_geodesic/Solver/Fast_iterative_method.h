@@ -78,6 +78,7 @@ class Fast_iterative_method
 public:
   /// \name Types
   /// @{
+
   /// The number type.
   typedef typename Discretization::FT FT;
   /// The node index.
@@ -165,6 +166,7 @@ public:
     return run.result(st);
   }
 
+  /// \cond SKIP_IN_MANUAL
 private:
   struct Source
   {
@@ -752,6 +754,7 @@ private:
   const Discretization* d_;
   Local_update update_;
   std::vector<Source> sources_;
+  /// \endcond
 };
 
 } // namespace Anisotropic_geodesic
