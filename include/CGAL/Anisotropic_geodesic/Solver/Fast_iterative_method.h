@@ -709,9 +709,10 @@ private:
           v.updates = 0;
           process_block(active[i], v);
         });
-        for_each_index(na, [&](std::size_t i) { commit(visits[i]); });
+        // Serial phase: a parallel loop per phase costs more than these copies.
         next_active.clear();
         for(std::size_t i = 0; i < na; ++i) {
+          commit(visits[i]);
           deliver(visits[i]);
           next_active.insert(next_active.end(), visits[i].blocks.begin(), visits[i].blocks.end());
           stats.node_updates += visits[i].updates;
@@ -734,17 +735,17 @@ private:
 
     Field result(Fim_statistics st)
     {
-      std::vector<FT> values(slots, inf);
+      // One slot: hand the value array over instead of copying it.
+      std::vector<FT> values = K == 1 ? std::move(cur_v) : std::vector<FT>(slots, inf);
       std::vector<std::int32_t> labels(slots, -1);
       std::size_t reached = 0;
       for(std::size_t n = 0; n < slots; ++n) {
-        values[n] = cur_v[n * K];
-        labels[n] = single ? (values[n] < inf ? single_label : -1) : cur_l[n * K];
-        if(values[n] > opt.stop_distance) {
-          values[n] = inf;
-          labels[n] = -1;
+        if(K > 1) values[n] = cur_v[n * K];
+        if(values[n] > opt.stop_distance) values[n] = inf;
+        if(values[n] < inf) {
+          labels[n] = single ? single_label : cur_l[n * K];
+          ++reached;
         }
-        if(values[n] < inf) ++reached;
       }
       st.reached_nodes = reached;
       return Field(d, std::move(values), std::move(labels), st);
