@@ -118,6 +118,7 @@ void run(benchmark::State& state, int n, const Eigen::Matrix<double, D, D>& m, c
     state.counters["max_value"] = vmax;
     state.counters["peak_MB"] = peak;
     state.counters["solve_s"] = seconds;
+    state.counters["fim_s"] = st.seconds;
     state.ResumeTiming();
   }
 }
