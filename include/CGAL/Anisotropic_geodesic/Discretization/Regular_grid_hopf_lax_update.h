@@ -68,9 +68,11 @@ public:
   /*!
   The default stencil: `wide_stencil_2()` (16 neighbours) in 2D, `box_stencil<3>()` (26
   neighbours) in 3D. Measured on a constant tensor of speed ratio 10 rotated by 30 degrees
-  (`benchmark/Anisotropic_geodesic/bench_fim.cpp`), the 16-neighbour fan is four to five times
-  more accurate than the 8-neighbour one for about 1.3 times its cost per node, and the paper's
-  4 / 6 neighbour stencils are the least accurate (method notes, section 4).
+  (`benchmark/Anisotropic_geodesic/bench_fim.cpp`, 1001 x 1001 nodes), the 16-neighbour fan is
+  about four times more accurate than the 8-neighbour one (max error 0.014 against 0.058) for 1.4
+  to 1.6 times its time, and the paper's 4-neighbour stencil is eleven times less accurate. In 3D
+  the 26-neighbour box is three times more accurate than the 6-neighbour axis stencil (mean error
+  0.017 against 0.056 on 201^3 nodes) for 1.4 times its time. The user manual has the table.
   */
   static Stencil default_stencil()
   {

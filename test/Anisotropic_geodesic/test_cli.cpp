@@ -1,0 +1,133 @@
+// Tests of the command line `anisotropic_geodesic`, run as a user runs it: exit status, the
+// one-line errors, and summary.json checked against the closed form of a constant tensor.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <algorithm>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#ifdef AG_CLI_EXECUTABLE
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Cli_run
+{
+  int status;
+  std::string err;
+};
+
+// Runs the program with `args`, capturing stderr.
+Cli_run run_cli(const std::string& args)
+{
+  const fs::path err = fs::temp_directory_path() / ("ag_cli_err_" + std::to_string(::getpid()) + ".txt");
+  const std::string cmd = std::string(AG_CLI_EXECUTABLE) + " " + args + " > /dev/null 2> " + err.string();
+  const int raw = std::system(cmd.c_str());
+  std::ifstream f(err);
+  std::stringstream s;
+  s << f.rdbuf();
+  fs::remove(err);
+  return Cli_run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, s.str()};
+}
+
+fs::path fresh_dir(const std::string& name)
+{
+  const fs::path d = fs::temp_directory_path() / ("ag_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+nlohmann::json read_json(const fs::path& p)
+{
+  std::ifstream f(p);
+  return nlohmann::json::parse(f);
+}
+
+} // namespace
+
+// R(30 deg) diag(1, 0.1) R^T of reference_cases.json (closed_form_distances.plane_constant_2d):
+// g(0.7, -0.4) = 2.239393672 from a seed at the origin.
+TEST(Cli, Distance2dMatchesClosedForm)
+{
+  const fs::path out = fresh_dir("d2");
+  const Cli_run r = run_cli("distance --plane --metric constant:m11=0.775,m12=0.3897114317,m22=0.325 --grid 201x201 "
+                        "--seed 0,0 --probe 0.7,-0.4 --probe 0,1 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = read_json(out / "summary.json");
+  for(const char* key : {"domain", "grid", "metric", "solver", "probes", "files", "seeds"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for(const char* key : {"stencil", "threads", "iterations", "node_updates", "seconds"})
+    EXPECT_TRUE(j["solver"].contains(key)) << key;
+  EXPECT_EQ(j["solver"]["stencil"].get<std::string>(), "16");
+  ASSERT_EQ(j["probes"].size(), 2u);
+  // First-order scheme at h = 0.01 with a point source: 1% relative (the default stencil's
+  // error at this resolution is about 0.3%).
+  EXPECT_NEAR(j["probes"][0]["distance"].get<double>(), 2.239393672, 0.01 * 2.239393672);
+  EXPECT_NEAR(j["probes"][1]["distance"].get<double>(), 2.783882181, 0.01 * 2.783882181);
+  for(const auto& f : j["files"])
+    EXPECT_TRUE(fs::exists(out / f.get<std::string>())) << f;
+  EXPECT_TRUE(fs::exists(out / "distance.vti"));
+  fs::remove_all(out);
+}
+
+// Rx(20) Rz(30) diag(1, 0.3, 0.1) of reference_cases.json (space_constant_3d):
+// g(0.5, 0.5, 0.5) = 1.330707794.
+TEST(Cli, Distance3dMatchesClosedForm)
+{
+  const fs::path out = fresh_dir("d3");
+  const Cli_run r = run_cli("distance --plane --grid 41x41x41 --metric constant:m11=0.825,m12=0.2848291885,"
+                        "m13=0.1036693465,m22=0.4311333331,m23=0.1205226768,m33=0.1438666669 "
+                        "--seed 0,0,0 --probe 0.5,0.5,0.5 --threads 2 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = read_json(out / "summary.json");
+  // h = 0.05, 26 neighbours, point source: 3% relative.
+  EXPECT_NEAR(j["probes"][0]["distance"].get<double>(), 1.330707794, 0.03 * 1.330707794);
+  EXPECT_EQ(j["solver"]["threads"].get<int>(), 2);
+  fs::remove_all(out);
+}
+
+// Bad arguments: exit status non-zero and one line naming the argument and the bad value.
+TEST(Cli, BadArgumentsGiveOneLineErrors)
+{
+  const fs::path out = fresh_dir("bad");
+  const std::string o = " --out " + out.string();
+  struct Case
+  {
+    std::string args, expected;
+  };
+  const Case cases[] = {
+      {"distance --plane --grid 1x10 --seed 0,0" + o, "--grid"},
+      {"distance --plane --grid 11xq --seed 0,0" + o, "11xq"},
+      {"distance --plane --grid 11x11 --seed 0,nan" + o, "nan"},
+      {"distance --plane --grid 11x11 --seed 2,0" + o, "outside"},
+      {"distance --plane --grid 11x11 --seed 0,0,0" + o, "--seed"},
+      {"distance --plane --grid 11x11 --seed 0,0 --metric constant:m11=1,m12=2,m22=1" + o, "positive definite"},
+      {"distance --plane --grid 11x11 --seed 0,0 --stencil 7" + o, "7"},
+      {"distance --plane --seed 0,0" + o, "--grid"},
+      {"frobnicate", "frobnicate"},
+  };
+  for(const Case& c : cases) {
+    const Cli_run r = run_cli(c.args);
+    EXPECT_NE(r.status, 0) << c.args;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find("error"), std::string::npos) << r.err;
+    // One line: a single newline, at the end.
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  // The metric and seeds are checked before the output folder is made.
+  EXPECT_FALSE(fs::exists(out));
+}
+
+#else
+TEST(Cli, NotBuilt) { GTEST_SKIP() << "the command line is not part of this build"; }
+#endif
