@@ -271,11 +271,12 @@ public:
     std::uint64_t covered[2] = {0, 0};
     auto cover = [&](int k) { covered[k >> 6] |= std::uint64_t(1) << (k & 63); };
     auto is_covered = [&](int k) { return (covered[k >> 6] >> (k & 63)) & 1u; };
-    // Fewer than a quarter of the vertices changed? (Counted by clearing bits: no popcnt needed.)
+    // Fewer than half of the vertices changed? Then walking their incident simplices beats a full
+    // scan (measured). Counted by clearing bits: no popcnt instruction needed.
     bool few = true;
     {
       int count = 0;
-      for(std::uint32_t bits = changed; bits && few; bits &= bits - 1) few = ++count * 4 < nv;
+      for(std::uint32_t bits = changed; bits && few; bits &= bits - 1) few = ++count * 2 < nv;
     }
     if constexpr(D == 3) {
       auto triple = [&](std::size_t s) {
