@@ -187,7 +187,7 @@ public:
   {
     std::ptrdiff_t d = 0;
     for(int a = 0; a < D; ++a)
-      d += std::ptrdiff_t(o[a]) << (a * block_bits);
+      d += std::ptrdiff_t(o[a]) * (std::ptrdiff_t(1) << (a * block_bits));  // o[a] may be negative
     return d;
   }
 
