@@ -11,6 +11,10 @@
 
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Parametric_surface_jet.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Parametric_surfaces.h>
+#include <CGAL/Anisotropic_geodesic/Geometry/Parametric_geometry.h>
+#include <CGAL/Anisotropic_geodesic/Metric/Curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Grid_stencil.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>

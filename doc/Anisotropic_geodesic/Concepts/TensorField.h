@@ -12,7 +12,9 @@ every value: a tensor that is not finite or not symmetric positive definite make
 constructor throw `CGAL::Anisotropic_geodesic::Invalid_input`, naming the node.
 
 \cgalHasModel `CGAL::Anisotropic_geodesic::Constant_tensor_field<Traits, D>`,
-`CGAL::Anisotropic_geodesic::Tensor_field_from_functor<Traits, D, F>`
+`CGAL::Anisotropic_geodesic::Tensor_field_from_functor<Traits, D, F>`,
+`CGAL::Anisotropic_geodesic::Isotropic_surface_metric<Surface>`,
+`CGAL::Anisotropic_geodesic::Curvature_tensor_metric<Surface>`
 
 \sa `FimDiscretization`
 \sa `FimLocalUpdate`
