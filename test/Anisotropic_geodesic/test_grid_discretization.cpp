@@ -21,6 +21,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "test_support.h"
 
 #include <algorithm>
 #include <array>
@@ -80,24 +81,7 @@ Eigen::Matrix<double, D, D> random_spd(std::mt19937& rng, double lo, double hi)
   return q * ev.asDiagonal() * q.transpose();
 }
 
-template <class F>
-std::string thrown_message(F f)
-{
-  try {
-    f();
-  } catch(const AG::Invalid_input& e) {
-    return e.what();
-  } catch(...) {
-    return "<an exception other than Invalid_input>";
-  }
-  return "<no exception>";
-}
 
-#define AG_EXPECT_INVALID(stmt, substring)                                        \
-  do {                                                                            \
-    EXPECT_THROW(stmt, AG::Invalid_input);                                        \
-    EXPECT_THAT(thrown_message([&] { stmt; }), ::testing::HasSubstr(substring)); \
-  } while(0)
 
 // ================================================================== grid structure
 

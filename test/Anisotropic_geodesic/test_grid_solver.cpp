@@ -21,6 +21,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "test_support.h"
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -58,26 +59,7 @@ const double inf = std::numeric_limits<double>::infinity();
 
 // ------------------------------------------------------------------ reference file
 
-const nlohmann::json* reference()
-{
-  static nlohmann::json j;
-  static bool loaded = false, ok = false;
-  if(!loaded) {
-    loaded = true;
-    std::ifstream in(std::string(AG_SHARED_DIR) + "/reference/reference_cases.json");
-    if(in) {
-      j = nlohmann::json::parse(in, nullptr, false);
-      ok = !j.is_discarded();
-    }
-  }
-  return ok ? &j : nullptr;
-}
 
-#define AG_REQUIRE_REFERENCE()                                                                  \
-  const nlohmann::json* ref_ptr = reference();                                                  \
-  if(ref_ptr == nullptr)                                                                        \
-    GTEST_SKIP() << "reference_cases.json not found under " AG_SHARED_DIR "/reference";         \
-  const nlohmann::json& ref = *ref_ptr
 
 template <int D>
 Eigen::Matrix<double, D, D> json_matrix(const nlohmann::json& j)
@@ -1172,24 +1154,7 @@ TEST(Stopping, FreeFunctionNamedParameters)
 
 // ================================================================== 9. invalid input
 
-template <class F>
-std::string thrown_message(F f)
-{
-  try {
-    f();
-  } catch(const AG::Invalid_input& e) {
-    return e.what();
-  } catch(...) {
-    return "<an exception other than Invalid_input>";
-  }
-  return "<no exception>";
-}
 
-#define AG_EXPECT_INVALID(stmt, substring)                                         \
-  do {                                                                             \
-    EXPECT_THROW(stmt, AG::Invalid_input);                                         \
-    EXPECT_THAT(thrown_message([&] { stmt; }), ::testing::HasSubstr(substring));  \
-  } while(0)
 
 TEST(InvalidInput, ConstantTensorNotSpd)
 {

@@ -25,6 +25,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include "test_support.h"
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -33,9 +34,6 @@
 #include <limits>
 #include <string>
 
-#ifndef AG_SHARED_DIR
-#define AG_SHARED_DIR "../shared"
-#endif
 
 namespace {
 
@@ -51,26 +49,7 @@ const double rel_tol = 1e-8;
 
 // ------------------------------------------------------------------ reference file
 
-const nlohmann::json* reference()
-{
-  static nlohmann::json j;
-  static bool loaded = false, ok = false;
-  if(!loaded) {
-    loaded = true;
-    std::ifstream in(std::string(AG_SHARED_DIR) + "/reference/reference_cases.json");
-    if(in) {
-      j = nlohmann::json::parse(in, nullptr, false);
-      ok = !j.is_discarded();
-    }
-  }
-  return ok ? &j : nullptr;
-}
 
-#define AG_REQUIRE_REFERENCE()                                                          \
-  const nlohmann::json* ref_ptr = reference();                                          \
-  if(ref_ptr == nullptr)                                                                \
-    GTEST_SKIP() << "reference_cases.json not found under " AG_SHARED_DIR "/reference"; \
-  const nlohmann::json& ref = *ref_ptr
 
 template <int R, int C>
 Eigen::Matrix<double, R, C> json_matrix(const nlohmann::json& j)
@@ -138,26 +117,7 @@ template <class FT>
   return ::testing::AssertionFailure() << x << " vs reference " << b;
 }
 
-template <class F>
-std::string thrown_message(F f)
-{
-  try {
-    f();
-  } catch(const AG::Invalid_input& e) {
-    return e.what();
-  } catch(...) {
-    return "<an exception other than Invalid_input>";
-  }
-  return "<no exception>";
-}
 
-// `expr` is evaluated as `(void)(expr)` so that `AG::Sphere<Traits>(x)` is not parsed as a
-// declaration of a variable `x`.
-#define AG_EXPECT_INVALID(expr, substring)                                                 \
-  do {                                                                                     \
-    EXPECT_THROW((void)(expr), AG::Invalid_input);                                         \
-    EXPECT_THAT(thrown_message([&] { (void)(expr); }), ::testing::HasSubstr(substring)); \
-  } while(0)
 
 // ------------------------------------------------------------------ the typed test
 
