@@ -7,6 +7,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Anisotropic_geodesic.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -45,5 +46,17 @@ int main()
   const AG::Fim_statistics& st = field.statistics();
   std::cout << st.reached_nodes << " nodes reached in " << st.iterations << " iterations ("
             << st.node_updates << " local updates, " << st.threads << " threads)\n";
-  return EXIT_SUCCESS;
+
+  // Any tensor field can be given as a functor of the node coordinates; the solver evaluates it
+  // at every node and checks it. The same tensor given this way gives the same distances.
+  auto functor = AG::make_tensor_field<Traits, 2>([&M](const Point&) { return M; });
+  AG::Fast_iterative_method<Grid, decltype(functor)> fim2(grid, functor, AG::wide_stencil_2());
+  fim2.add_source(Point(0, 0));
+  const auto field2 = fim2.solve();
+  double largest_difference = 0;
+  for(Grid::Node_index n = 0; n < grid.number_of_slots(); ++n)
+    if(grid.is_node(n))
+      largest_difference = (std::max)(largest_difference, std::abs(field.value(n) - field2.value(n)));
+  std::cout << "functor field: largest difference " << largest_difference << "\n";
+  return largest_difference < 1e-12 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
