@@ -13,9 +13,16 @@
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surface_jet.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surfaces.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Compound_cylinder.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Parametric_surface_from_point_map.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Height_field_surface.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Bspline_surface.h>
 #include <CGAL/Anisotropic_geodesic/Geometry/Parametric_geometry.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/Metric/Difference_curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/Metric/Tangent_tensor_field.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Parameter_grid.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Grid_stencil.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Constant_tensor_field.h>
@@ -24,6 +31,7 @@
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
 #include <CGAL/Anisotropic_geodesic/compute_anisotropic_geodesic_distances.h>
+#include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_vtk_image.h>
 
 #endif // CGAL_ANISOTROPIC_GEODESIC_H

@@ -94,9 +94,10 @@ public:
 
   /*!
   For `ids` written by `gather(n, ids)`: the position of `n` among the stencil vertices of
-  node `ids[i]`.
+  node `ids[i]` (it may depend on `n`: on a mesh the rings differ from vertex to vertex, and on
+  a grid with poles a move across a pole comes back mirrored).
   */
-  int reverse_index(int i) const;
+  int reverse_index(Node_index n, int i) const;
 
   /*!
   The new value of node `n` from the values `v` at its stencil vertices (in the order of
@@ -108,11 +109,12 @@ public:
   FT evaluate(Node_index n, const FT* v, FT best, std::uint32_t changed) const;
 
   /*!
-  Whether the update of node `m`, which is `ids[i]` for `ids` written by `gather(n, ids)`, can
-  be lowered by a new value of `n` that is not below the value of `m` (a non-causal simplex).
-  If `false`, the solver does not revisit `m` in that case.
+  Whether the update of node `m` can be lowered by a new value of its stencil vertex `j` that is
+  not below the value of `m` (through a non-causal simplex). The solver asks it with
+  `m = ids[i]` and `j = reverse_index(n, i)` for `ids` written by `gather(n, ids)`;
+  if `false`, it does not revisit `m` in that case.
   */
-  bool may_depend_downwind(Node_index m, int i) const;
+  bool may_depend_downwind(Node_index m, int j) const;
 
   /*!
   The cost of the straight displacement `d` from node `n` in the metric frozen at `n`,

@@ -18,6 +18,11 @@ eigenvalues of `W = G^-1 B` with `B_ij = -<S_ij, n>` (a sphere with outward norm
 \cgalHasModels{CGAL::Anisotropic_geodesic::Ellipsoid<Traits>}
 \cgalHasModels{CGAL::Anisotropic_geodesic::Hyperbolic_paraboloid<Traits>}
 \cgalHasModels{CGAL::Anisotropic_geodesic::Monkey_saddle<Traits>}
+\cgalHasModels{CGAL::Anisotropic_geodesic::Compound_cylinder<Traits>}
+\cgalHasModels{CGAL::Anisotropic_geodesic::Face_like_surface<Traits>}
+\cgalHasModels{CGAL::Anisotropic_geodesic::Height_field_surface<Traits, HeightFunction>}
+\cgalHasModels{CGAL::Anisotropic_geodesic::Parametric_surface_from_point_map<Traits, PointMap>}
+\cgalHasModels{CGAL::Anisotropic_geodesic::Bspline_surface<Traits>}
 \cgalHasModelsEnd
 
 \sa `CGAL::Anisotropic_geodesic::compute_parametric_geometry()`
@@ -94,6 +99,13 @@ public:
   a grid on it has nodes `u_min + i period / N`, without a duplicated seam node.
   */
   bool is_periodic(int axis) const;
+
+  /*!
+  `true` if both ends of `axis` are poles, where the surface degenerates to a point and `G` is
+  singular (the polar angle of a sphere). Optional: a model without it has no poles.
+  `CGAL::Anisotropic_geodesic::make_parameter_grid()` staggers the grid away from poles.
+  */
+  bool has_poles(int axis) const;
 
   /// @}
 

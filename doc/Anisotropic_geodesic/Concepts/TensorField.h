@@ -14,7 +14,12 @@ constructor throw `CGAL::Anisotropic_geodesic::Invalid_input`, naming the node.
 \cgalHasModel `CGAL::Anisotropic_geodesic::Constant_tensor_field<Traits, D>`,
 `CGAL::Anisotropic_geodesic::Tensor_field_from_functor<Traits, D, F>`,
 `CGAL::Anisotropic_geodesic::Isotropic_surface_metric<Surface>`,
-`CGAL::Anisotropic_geodesic::Curvature_tensor_metric<Surface>`
+`CGAL::Anisotropic_geodesic::Curvature_tensor_metric<Surface>`,
+`CGAL::Anisotropic_geodesic::Isotropic_mesh_metric<Traits>`,
+`CGAL::Anisotropic_geodesic::Mesh_curvature_tensor_metric<Domain>`,
+`CGAL::Anisotropic_geodesic::Mesh_vertex_tensor_metric<Domain, VertexTensorMap>`,
+`CGAL::Anisotropic_geodesic::Difference_curvature_tensor_metric<Surface, Grid>`,
+`CGAL::Anisotropic_geodesic::Tangent_tensor_field<Surface, F>`
 
 \sa `FimDiscretization`
 \sa `FimLocalUpdate`

@@ -35,6 +35,13 @@ Node `(i_0, ..., i_{D-1})` sits at `origin + (i_0 h_0, ..., i_{D-1} h_{D-1})`. A
 axis of `n` nodes has period `n h`: node `n - 1` is followed by node `0`, and no seam node is
 duplicated.
 
+A 2D grid may also have *poles* (`with_poles()`), for a sphere-like chart
+`(theta, phi)` whose metric degenerates at both ends of the polar axis: the nodes are
+staggered, half a cell away from each pole, and the neighbour across a pole of node `(0, i)`
+is `(0, i + n_phi / 2)` (method notes, section 1). The azimuthal axis is periodic with an even
+number of nodes. Every operation works in the reflected chart across a pole, so the local
+update, the interpolation and the point sources need no special case.
+
 Storage is organised in *blocks*: square (2D, 32 x 32) or cubic (3D, 8 x 8 x 8) bricks of
 nodes. Only bricks that hold at least one node are allocated, so memory is proportional to
 the number of nodes used (plus one 32-bit entry per brick of the bounding grid), and a
@@ -80,6 +87,18 @@ public:
   /// The index returned for a missing node.
   static constexpr Node_index null_node = (std::numeric_limits<Node_index>::max)();
 
+  /*!
+  The axes of a grid with poles: the polar axis ends at a pole at each end (half a cell beyond
+  its first and last node) and the azimuthal axis is periodic.
+  */
+  struct Poles
+  {
+    /// The polar axis (`theta`).
+    int polar_axis = 0;
+    /// The azimuthal axis (`phi`), periodic with an even number of nodes.
+    int azimuth_axis = 1;
+  };
+
   /// \name Creation
   /// @{
 
@@ -114,6 +133,35 @@ public:
     if(number_of_nodes_ == 0)
       throw Invalid_input("Regular_grid: the node subset is empty (no node kept)");
   }
+
+  /*!
+  Creates the full 2D grid with poles `poles`: the poles lie at `origin - h/2` and at
+  `origin + (n - 1/2) h` along the polar axis (for a sphere in `(theta, phi)` with `n` polar
+  nodes: spacing `pi / n` and origin `pi / (2 n)`); the azimuthal axis is periodic.
+
+  \throws Invalid_input as the full-grid constructor, if `D` is not 2, if the axes are not 0 and 1
+  in some order, or if the azimuthal axis has an odd number of nodes.
+  */
+  static Regular_grid with_poles(const Grid_index& sizes, const std::array<FT, D>& spacing,
+                                 const Coordinates& origin, const Poles& poles = Poles())
+  {
+    if(D != 2 || poles.polar_axis == poles.azimuth_axis || poles.polar_axis < 0 || poles.polar_axis > 1 ||
+       poles.azimuth_axis < 0 || poles.azimuth_axis > 1)
+      throw Invalid_input("Regular_grid: poles need a 2D grid with a polar axis and an azimuthal axis (0 and 1)");
+    if(sizes[poles.azimuth_axis] % 2 != 0) {
+      std::ostringstream s;
+      s << "Regular_grid: the azimuthal axis of a grid with poles has " << sizes[poles.azimuth_axis]
+        << " nodes; an even number is needed (the node across a pole is half a turn away)";
+      throw Invalid_input(s.str());
+    }
+    Regular_grid g;
+    g.pole_axis_ = poles.polar_axis;
+    g.azimuth_axis_ = poles.azimuth_axis;
+    std::array<bool, D> periodic{};
+    periodic[g.azimuth_axis_] = true;
+    g.init(sizes, spacing, origin, periodic, [](const Grid_index&) { return true; });
+    return g;
+  }
   /// @}
 
   /// \name Access
@@ -127,6 +175,19 @@ public:
   const Coordinates& origin() const { return origin_; }
   /// Whether axis `a` is periodic.
   bool is_periodic(int a) const { return periodic_[a]; }
+  /// Whether the grid has poles (see `Poles`).
+  bool has_poles() const { return pole_axis_ >= 0; }
+  /// The polar axis, or -1 without poles.
+  int pole_axis() const { return pole_axis_; }
+  /// The azimuthal axis, or -1 without poles.
+  int azimuth_axis() const { return azimuth_axis_; }
+  /// Whether the move by `o` from node `n` crosses a pole.
+  bool crosses_pole(Node_index n, const Offset& o) const
+  {
+    if(pole_axis_ < 0) return false;
+    const int v = grid_index(n)[pole_axis_] + o[pole_axis_];
+    return v < 0 || v >= sizes_[pole_axis_];
+  }
   /// The period of axis `a` (`sizes()[a] * spacing()[a]`); meaningful on periodic axes.
   FT period(int a) const { return FT(sizes_[a]) * spacing_[a]; }
 
@@ -206,18 +267,38 @@ public:
   Node_index neighbor(Node_index n, const Offset& o) const
   {
     Grid_index idx = grid_index(n);
+    for(int a = 0; a < D; ++a) idx[a] += o[a];
+    return canonical(idx) ? slot_of(idx) : null_node;
+  }
+
+  /*!
+  Maps the grid index `idx`, which may lie beyond the grid, to the node it stands for: wrapped on
+  periodic axes, reflected across a pole (with half a turn on the azimuthal axis). Returns
+  `false` if `idx` is outside a non-periodic axis.
+  */
+  bool canonical(Grid_index& idx) const
+  {
+    if(pole_axis_ >= 0) {
+      int& v = idx[pole_axis_];
+      const int np = sizes_[pole_axis_];
+      if(v < 0 || v >= np) {
+        v = v < 0 ? -1 - v : 2 * np - 1 - v;
+        if(v < 0 || v >= np) return false;
+        idx[azimuth_axis_] += sizes_[azimuth_axis_] / 2;
+      }
+    }
     for(int a = 0; a < D; ++a) {
-      int v = idx[a] + o[a];
+      int v = idx[a];
       if(v < 0 || v >= sizes_[a]) {
         if(!periodic_[a])
-          return null_node;
+          return false;
         v %= sizes_[a];
         if(v < 0)
           v += sizes_[a];
       }
       idx[a] = v;
     }
-    return slot_of(idx);
+    return true;
   }
 
   /// The coordinates of slot `n`.
@@ -258,7 +339,9 @@ public:
         return false;
       if(!periodic_[a]) {
         FT t = (p[a] - origin_[a]) / spacing_[a];
-        if(t < FT(0) || t > FT(sizes_[a] - 1))
+        // With poles, the polar axis reaches the poles, half a cell beyond its end nodes.
+        const FT margin = a == pole_axis_ ? FT(0.5) : FT(0);
+        if(t < -margin || t > FT(sizes_[a] - 1) + margin)
           return false;
       }
     }
@@ -290,8 +373,11 @@ public:
         t[a] = u - FT(i);
       } else {
         int i = int(std::floor(CGAL::to_double(u)));
-        if(i > sizes_[a] - 2) i = sizes_[a] - 2;
-        if(i < 0) i = 0;
+        // Between a pole and the end node, the cell reaches across the pole (index -1 or n).
+        const int lo = a == pole_axis_ ? -1 : 0;
+        const int hi = a == pole_axis_ ? sizes_[a] - 1 : sizes_[a] - 2;
+        if(i > hi) i = hi;
+        if(i < lo) i = lo;
         base[a] = i;
         t[a] = u - FT(i);
       }
@@ -304,9 +390,9 @@ public:
       for(int a = 0; a < D; ++a) {
         int bit = (c >> a) & 1;
         idx[a] = base[a] + bit;
-        if(periodic_[a] && idx[a] >= sizes_[a]) idx[a] -= sizes_[a];
         w *= bit ? t[a] : FT(1) - t[a];
       }
+      const bool inside = canonical(idx);
       for(int a = 0; a < D; ++a) {
         FT ga(1);
         for(int b = 0; b < D; ++b) {
@@ -316,7 +402,7 @@ public:
         }
         g[a] = ga;
       }
-      nodes[c] = node(idx);
+      nodes[c] = inside ? node(idx) : null_node;
       weights[c] = w;
       gradients[c] = g;
     }
@@ -328,12 +414,19 @@ public:
   */
   Coordinates displacement(const Coordinates& p, Node_index n) const
   {
-    Coordinates d = coordinates(n) - p;
-    for(int a = 0; a < D; ++a)
-      if(periodic_[a]) {
-        const FT per = period(a);
-        d[a] -= per * FT(std::floor(CGAL::to_double(d[a] / per) + 0.5));
+    Coordinates d = shortest_image(coordinates(n) - p);
+    if(pole_axis_ >= 0) {
+      // The reflected images of the node across either pole.
+      const int pa = pole_axis_, az = azimuth_axis_;
+      const FT lo = origin_[pa] - spacing_[pa] / FT(2), hi = lo + period(pa);
+      for(const FT& pole : {lo, hi}) {
+        Coordinates x = coordinates(n);
+        x[pa] = FT(2) * pole - x[pa];
+        x[az] += period(az) / FT(2);
+        const Coordinates e = shortest_image(x - p);
+        if(e.squaredNorm() < d.squaredNorm()) d = e;
       }
+    }
     return d;
   }
 
@@ -365,7 +458,10 @@ public:
     for(int a = 0; a < D; ++a) {
       lo[a] = int(std::floor(CGAL::to_double((p[a] - radius - origin_[a]) / spacing_[a])));
       hi[a] = int(std::ceil(CGAL::to_double((p[a] + radius - origin_[a]) / spacing_[a])));
-      if(!periodic_[a]) {
+      if(a == pole_axis_) {
+        lo[a] = (std::max)(lo[a], -sizes_[a]);
+        hi[a] = (std::min)(hi[a], 2 * sizes_[a] - 1);
+      } else if(!periodic_[a]) {
         lo[a] = (std::max)(lo[a], 0);
         hi[a] = (std::min)(hi[a], sizes_[a] - 1);
       } else if(hi[a] - lo[a] + 1 > sizes_[a]) {
@@ -375,11 +471,10 @@ public:
     Grid_index idx = lo;
     while(true) {
       Grid_index w_idx = idx;
-      for(int a = 0; a < D; ++a)
-        if(periodic_[a]) w_idx[a] = ((idx[a] % sizes_[a]) + sizes_[a]) % sizes_[a];
-      Node_index n = node(w_idx);
+      Node_index n = canonical(w_idx) ? node(w_idx) : null_node;
       if(n != null_node) {
-        Coordinates d = displacement(p, n);
+        // The displacement to this image of the node (reflected across a pole if idx is beyond one).
+        Coordinates d = shortest_image(coordinates(idx) - p);
         if(d.norm() <= radius && std::find(seen.begin(), seen.end(), n) == seen.end()) {
           seen.push_back(n);
           f(n, d);
@@ -397,6 +492,18 @@ public:
   /// @}
 
 private:
+  Regular_grid() = default;
+
+  Coordinates shortest_image(Coordinates d) const
+  {
+    for(int a = 0; a < D; ++a)
+      if(periodic_[a]) {
+        const FT per = period(a);
+        d[a] -= per * FT(std::floor(CGAL::to_double(d[a] / per) + 0.5));
+      }
+    return d;
+  }
+
   Node_index slot_of(const Grid_index& idx) const
   {
     std::size_t b = 0, stride = 1;
@@ -481,7 +588,7 @@ private:
       full_.push_back(count == block_size ? 1 : 0);
       bool wrap = false;
       for(int a = 0; a < D; ++a)
-        wrap = wrap || (periodic_[a] && sizes_[a] % block_side != 0 &&
+        wrap = wrap || ((a == pole_axis_ || (periodic_[a] && sizes_[a] % block_side != 0)) &&
                         (bidx[a] + block_side >= sizes_[a] || bidx[a] == 0));
       wrap_.push_back(wrap ? 1 : 0);
       present_.insert(present_.end(), mask.begin(), mask.end());
@@ -497,6 +604,7 @@ private:
         for(int a = 0, c = code; a < D; ++a, c /= 3) {
           int bi = (brick_origin_[b][a] >> block_bits) + (c % 3) - 1;
           if(bi < 0 || bi >= nbricks_[a]) {
+            if(a == pole_axis_) { out = -2; ok = false; break; }
             if(!periodic_[a]) { ok = false; break; }
             if(sizes_[a] % block_side != 0) { out = -2; ok = false; break; }
             bi = (bi + nbricks_[a]) % nbricks_[a];
@@ -513,6 +621,7 @@ private:
   std::array<FT, D> spacing_;
   Coordinates origin_;
   std::array<bool, D> periodic_;
+  int pole_axis_ = -1, azimuth_axis_ = -1;
   std::array<int, D> nbricks_;
   std::vector<std::int32_t> directory_;
   std::vector<Grid_index> brick_origin_;

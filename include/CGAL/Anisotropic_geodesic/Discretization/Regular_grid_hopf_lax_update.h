@@ -114,6 +114,16 @@ public:
       for(int a = 0; a < D; ++a) neg[a] = -o[a];
       opposite_.push_back(int(std::find(stencil_.vertices.begin(), stencil_.vertices.end(), neg) -
                               stencil_.vertices.begin()));
+      if(g.has_poles()) {
+        // Across a pole the chart is reflected: the way back keeps the polar step and negates
+        // the azimuthal one.
+        std::array<int, D> mirror = o;
+        mirror[g.azimuth_axis()] = -o[g.azimuth_axis()];
+        const auto it = std::find(stencil_.vertices.begin(), stencil_.vertices.end(), mirror);
+        if(it == stencil_.vertices.end())
+          throw Invalid_input("Hopf_lax_update: the stencil is not symmetric under the reflection of a pole");
+        mirrored_.push_back(int(it - stencil_.vertices.begin()));
+      }
     }
     all_vertices_ = nv == 32 ? ~std::uint32_t(0) : (std::uint32_t(1) << nv) - 1;
     vertex_pairs_.assign(nv, {});
@@ -316,21 +326,28 @@ public:
   /// value the values it depends on through non-causal simplices can lie.
   double max_step_cost() const { return max_step_; }
 
-  /// The position of `n` among the stencil vertices of `ids[i]`, for `ids` written by `gather(n, ids)`.
-  int reverse_index(int i) const { return opposite_[i]; }
+  /// The position of `n` among the stencil vertices of `ids[i]`, for `ids` written by
+  /// `gather(n, ids)`: the opposite offset, or on a grid with poles, for a move across a pole,
+  /// the offset mirrored along the pole axis.
+  int reverse_index(Node_index n, int i) const
+  {
+    if(grid_->has_poles() && grid_->crosses_pole(n, stencil_.vertices[i]))
+      return mirrored_[i];
+    return opposite_[i];
+  }
 
   /*!
-  Whether the update of `m = ids[i]`, with `ids` written by `gather(n, ids)`, can be lowered by a
-  new value of `n` that is not below the value of `m`. That happens only through a simplex of
+  Whether the update of `m` can be lowered by a new value of its stencil vertex `j` (written
+  `n` below) that is not below the value of `m`. That happens only through a simplex of
   `m`'s stencil that contains `n` and is not causal: its inverse Gram matrix has a positive
   off-diagonal entry (an obtuse simplex in the metric `N(m)`), so that its accepted solutions
   may lie below some of its vertex values. For causal simplices an accepted value is at least
   every vertex value, so the solver need not revisit `m`.
   */
-  bool may_depend_downwind(Node_index m, int i) const
+  bool may_depend_downwind(Node_index m, int j) const
   {
     const std::uint32_t mask = constant_ ? mask_const_ : mask_[m];
-    return (mask >> opposite_[i]) & 1u;
+    return (mask >> j) & 1u;
   }
 
   /// The cost `sqrt(d^T N(n) d)` of the straight displacement `d` in the dual metric frozen at `n`:
@@ -510,7 +527,7 @@ private:
   std::vector<std::uint8_t> interior_;
   std::vector<std::uint8_t> border_code_;    // per (local slot, vertex): direction of the target block
   std::vector<std::uint16_t> border_local_;  // per (local slot, vertex): slot in the target block
-  std::vector<int> opposite_;
+  std::vector<int> opposite_, mirrored_;
   std::vector<std::uint32_t> pair_mask_, triple_mask_;
   std::vector<std::array<int, 3>> triple_pairs_;
   std::vector<FT> triple_lb_;

@@ -97,6 +97,9 @@ public:
   FT period(int axis) const { return parameter_max(axis) - parameter_min(axis); }
   /// `true` if `S` is periodic along `axis` (0 for `u`, 1 for `v`) with period `period(axis)`.
   bool is_periodic(int axis) const { return periodic_[axis == 0 ? 0 : 1]; }
+  /// `true` if both ends of `axis` are poles (the surface degenerates to a point there); `false`
+  /// for every model but the sphere.
+  bool has_poles(int /* axis */) const { return false; }
 
   /// The point `S(u, v)`.
   Point_3 point(const FT& u, const FT& v) const
@@ -215,6 +218,10 @@ public:
 
   /// The radius.
   FT radius() const { return R_; }
+
+  /// `true` for `axis` 0: `theta = 0` and `theta = pi` are poles, where `G` is singular. A grid
+  /// from `make_parameter_grid()` is then staggered, half a cell away from them.
+  bool has_poles(int axis) const { return axis == 0; }
 
   /// The jet at `(u, v)`. Constant time.
   Jet jet(const FT& u, const FT& v) const

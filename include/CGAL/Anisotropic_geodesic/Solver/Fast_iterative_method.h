@@ -351,7 +351,7 @@ private:
         for(int i = 0; i < nv; ++i) {
           const Node_index m = ids[i];
           if(m == Discretization::null_node || !updatable(m)) continue;
-          dirty[m] |= std::uint32_t(1) << up.reverse_index(i);
+          dirty[m] |= std::uint32_t(1) << up.reverse_index(n, i);
           set_flags(m, flags[m] | CHECK);
           list_block(std::uint32_t(Discretization::block_of(m)), active);
         }
@@ -462,8 +462,9 @@ private:
         if(m == Discretization::null_node || !updatable(m)) continue;
         const std::size_t nb = Discretization::block_of(m);
         const FT* dv = (nb == b) ? &next_v[std::size_t(m) * K] : &cur_v[std::size_t(m) * K];
-        if(!(vn < dv[K - 1]) && !up.may_depend_downwind(m, i)) continue;
-        const std::uint32_t bit = std::uint32_t(1) << up.reverse_index(i);
+        const int back = up.reverse_index(n, i);
+        if(!(vn < dv[K - 1]) && !up.may_depend_downwind(m, back)) continue;
+        const std::uint32_t bit = std::uint32_t(1) << back;
         if(nb == b)
           dirty[m] |= bit;
         else
