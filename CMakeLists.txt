@@ -82,6 +82,20 @@ endif()
 if(TARGET CGAL::CGAL_ImageIO)
   # CGAL::Image_3 for volume images (defines CGAL_USE_ZLIB when zlib is present).
   target_link_libraries(Anisotropic_geodesic INTERFACE CGAL::CGAL_ImageIO)
+  if(NOT CGAL_ImageIO_USE_ZLIB)
+    message(STATUS "Anisotropic_geodesic: CGAL_ImageIO without zlib (Debian: zlib1g-dev): .inr.gz cannot be read.")
+  endif()
+else()
+  message(STATUS "Anisotropic_geodesic: CGAL::CGAL_ImageIO not found: volume images (.inr, .hdr) cannot be read.")
+endif()
+# NIfTI volumes (.nii, .nii.gz) through libnifti (Debian: libnifti-dev, CMake package NIFTI).
+# Not Debian's NIFTIConfig.cmake: in bookworm it names /usr/lib/libznz.so, which does not exist.
+find_package(AG_NIfTI QUIET)   # cmake/FindAG_NIfTI.cmake
+if(TARGET AG::NIfTI)
+  target_link_libraries(Anisotropic_geodesic INTERFACE AG::NIfTI)
+  target_compile_definitions(Anisotropic_geodesic INTERFACE CGAL_ANISOTROPIC_GEODESIC_USE_NIFTI=1)
+else()
+  message(STATUS "Anisotropic_geodesic: libnifti not found (Debian: libnifti-dev): .nii volumes cannot be read.")
 endif()
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/include/CGAL")

@@ -13,6 +13,9 @@ JOBS=${JOBS:-2}
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$ROOT}
 
 bash scripts/install_dependencies.sh
+# Real data (CGAL's skull, mricron's brain) for test_volume and the demo, cached in data/cache/.
+# Without network the real-data tests fail and say so; the rest still runs.
+bash scripts/fetch_data.sh || echo "run_tests: scripts/fetch_data.sh failed; the real-data tests will fail" >&2
 
 # shellcheck disable=SC2086
 cmake -S "$ROOT" -B "$BUILD_DIR" \

@@ -19,6 +19,12 @@
 #include <CGAL/Anisotropic_geodesic/Domain/Bspline_surface.h>
 #include <CGAL/Anisotropic_geodesic/Geometry/Parametric_geometry.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Implicit_surfaces.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Implicit_surface_from_functor.h>
+#include <CGAL/Anisotropic_geodesic/Geometry/Implicit_geometry.h>
+#include <CGAL/Anisotropic_geodesic/Metric/Implicit_curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/Predicates/Side_of_implicit_surface_3.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Implicit_band.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Difference_curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Tangent_tensor_field.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
@@ -33,5 +39,10 @@
 #include <CGAL/Anisotropic_geodesic/compute_anisotropic_geodesic_distances.h>
 #include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_vtk_image.h>
+#include <CGAL/Anisotropic_geodesic/IO/write_ply.h>
+#include <CGAL/Anisotropic_geodesic/IO/write_vtk_polyline.h>
+#include <CGAL/Anisotropic_geodesic/IO/Volume_image.h>
+#include <CGAL/Anisotropic_geodesic/IO/read_volume_image.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Bspline_volume_oracle.h>
 
 #endif // CGAL_ANISOTROPIC_GEODESIC_H

@@ -130,4 +130,76 @@ TEST(Cli, BadArgumentsGiveOneLineErrors)
 
 #else
 TEST(Cli, NotBuilt) { GTEST_SKIP() << "the command line is not part of this build"; }
+// ---------------------------------------------------------------- parametric surfaces
+
+// `curvature` prints exact geometry: the sphere of radius 2 is umbilic with k = 1/2 (outward
+// normal) and MC = G^-1 / (delta + 1/R) in parameter coordinates (reference values, rel 1e-8).
+TEST(Cli, CurvatureOfTheSphereIsExact)
+{
+  const fs::path out = fresh_dir("curv");
+  const Cli_run r = run_cli("curvature --surface sphere:2 --at 1.047197551,0.6283185307 --delta 0.1 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json c = read_json(out / "summary.json")["curvature"];
+  EXPECT_NEAR(c["k1"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(c["k2"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(c["gaussian_curvature"].get<double>(), 0.25, 1e-12);
+  EXPECT_NEAR(c["point"][0].get<double>(), 1.401258538, 1e-8);
+  // G = diag(4, 3) here, so MC_uv = diag(1/4, 1/3) / 0.6.
+  EXPECT_NEAR(c["MC"]["uv"][0][0].get<double>(), 0.25 / 0.6, 1e-8);
+  EXPECT_NEAR(c["MC"]["uv"][1][1].get<double>(), 1.0 / 3 / 0.6, 1e-8);
+  EXPECT_NEAR(c["MC"]["uv"][0][1].get<double>(), 0.0, 1e-12);
+  // A sphere has no curvature differences: MDC = I / delta_DC on the tangent plane.
+  EXPECT_NEAR(c["MDC"]["tangent"][0][0].get<double>() + c["MDC"]["tangent"][1][1].get<double>() +
+                  c["MDC"]["tangent"][2][2].get<double>(), 2 / 0.1, 1e-6);
+  fs::remove_all(out);
+}
+
+// `path` on the cylinder r = 1.5: the distance at the target and the path's own AG length match
+// the closed form sqrt(s^2 (delta + 1/r) + z^2 delta) = 2.087167195 (first order, 192 cells per
+// turn: 1%), the 3D length is that of the helix (2.5596, 1%), and summary.json gives 3D points.
+TEST(Cli, PathOnTheCylinderIsTheHelix)
+{
+  const fs::path out = fresh_dir("helix");
+  const Cli_run r = run_cli("path --surface cylinder:1.5,3 --grid 192x121 --metric curvature --delta 0.1 "
+                            "--seed 0,1 --target 1.570796327,2 --probe 1.570796327,2 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = read_json(out / "summary.json");
+  const double exact = 2.087167195;
+  EXPECT_NEAR(j["probes"][0]["distance"].get<double>(), exact, 0.01 * exact);
+  ASSERT_TRUE(j["path"]["reached"].get<bool>());
+  EXPECT_NEAR(j["path"]["ag_length"].get<double>(), exact, 0.01 * exact);
+  EXPECT_NEAR(j["path"]["length_3d"].get<double>(), 2.559619596, 0.01 * 2.559619596);
+  // Seeds, targets and probes report the 3D point: (r cos u, r sin u, z).
+  EXPECT_NEAR(j["seeds"][0]["point"][0].get<double>(), 1.5, 1e-12);
+  EXPECT_NEAR(j["targets"][0]["point"][1].get<double>(), 1.5, 1e-9);
+  EXPECT_NEAR(j["targets"][0]["point"][2].get<double>(), 2.0, 1e-12);
+  const auto& last = j["path"]["points"].back();
+  EXPECT_NEAR(last[0].get<double>(), 1.5, 1e-9);   // ends at the seed
+  EXPECT_NEAR(last[2].get<double>(), 1.0, 1e-9);
+  for(const char* f : {"path.vtp", "surface.ply", "distance.vti"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  fs::remove_all(out);
+}
+
+// Bad surface input: one line naming the value, exit status 2.
+TEST(Cli, BadSurfaceInputIsReported)
+{
+  const fs::path out = fresh_dir("badsurf");
+  Cli_run r = run_cli("distance --surface cylinder:1,2 --seed 0,2.5 --out " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("2.5"), std::string::npos) << r.err;
+  r = run_cli("distance --surface torus:2,0 --seed 0,0 --out " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("r"), std::string::npos) << r.err;
+  r = run_cli("distance --surface torus --delta nan --seed 0,0 --out " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("nan"), std::string::npos) << r.err;
+  r = run_cli("distance --surface klein-bottle --seed 0,0 --out " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("klein-bottle"), std::string::npos) << r.err;
+  r = run_cli("distance --surface sphere --grid 16x31 --seed 1,1 --out " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("even"), std::string::npos) << r.err;
+  fs::remove_all(out);
+}
+
 #endif

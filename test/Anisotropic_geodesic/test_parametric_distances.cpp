@@ -7,10 +7,12 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Grid_stencil.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Parameter_grid.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surfaces.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 
 #include <gtest/gtest.h>
@@ -18,6 +20,8 @@
 #include "test_support.h"
 
 #include <cmath>
+#include <iostream>
+#include <iterator>
 #include <limits>
 #include <vector>
 
@@ -90,6 +94,63 @@ TEST(ParametricDistances, SphereConvergesOverThreeGrids)
   EXPECT_LT(err[2], err[1]);
   EXPECT_LT(err[1], err[0]);
   EXPECT_GT(observed_order(err[0], err[2]) / 2, 0.5) << err[0] << " " << err[1] << " " << err[2];
+}
+
+// The stencil of a grid with poles stays symmetric: for every node n and vertex i of its
+// stencil, n is vertex reverse_index(n, i) of node ids[i] (what the solver relies on to find the
+// dependents of a changed node), for every stencil, across both poles.
+TEST(ParametricDistances, PoleGridStencilIsSymmetric)
+{
+  const AG::Sphere<Traits> sphere(1.0);
+  const Grid grid = AG::make_parameter_grid(sphere, 6, 12);
+  const AG::Isotropic_surface_metric<AG::Sphere<Traits>> iso(sphere);
+  typedef AG::Hopf_lax_update<Grid, AG::Isotropic_surface_metric<AG::Sphere<Traits>>> Update;
+  for(const char* name : {"4", "8", "16"}) {
+    const Update up(grid, iso, AG::grid_stencil_by_name<2>(name));
+    int crossings = 0;
+    for(std::size_t s = 0; s < grid.number_of_slots(); ++s) {
+      const auto n = Grid::Node_index(s);
+      if(!grid.is_node(n)) continue;
+      Grid::Node_index ids[Update::max_vertices], back[Update::max_vertices];
+      const int nv = up.gather(n, ids);
+      for(int i = 0; i < nv; ++i) {
+        ASSERT_NE(ids[i], Grid::null_node) << "stencil " << name << ": a sphere grid has no border";
+        up.gather(ids[i], back);
+        EXPECT_EQ(back[up.reverse_index(n, i)], n) << "stencil " << name << ", " << grid.describe(n) << ", vertex " << i;
+        crossings += grid.crosses_pole(n, up.stencil().vertices[i]) ? 1 : 0;
+      }
+    }
+    EXPECT_GT(crossings, 0);
+  }
+  // Across the north pole, (0, i) is next to (0, i + 6).
+  EXPECT_EQ(grid.neighbor(grid.node({0, 1}), {-1, 0}), grid.node({0, 7}));
+  EXPECT_EQ(grid.neighbor(grid.node({5, 2}), {1, 0}), grid.node({5, 8}));
+  EXPECT_EQ(grid.neighbor(grid.node({0, 1}), {-2, 1}), grid.node({1, 8}));
+}
+
+// A path traced across the pole: the tracer continues in the reflected chart, and the path's own
+// cost equals the closed-form distance (first order: 2%), while its 3D length is the great-circle arc.
+TEST(ParametricDistances, PathGoesOverThePole)
+{
+  const double R = 1, delta = 0.1;
+  const AG::Sphere<Traits> sphere(R);
+  const Grid grid = AG::make_parameter_grid(sphere, 96, 192);
+  const AG::Curvature_tensor_metric<AG::Sphere<Traits>> mc(sphere, delta);
+  const std::vector<UV> seeds = {UV(0.35, 0.0)};
+  const auto field = solve<AG::Sphere<Traits>>(grid, mc, seeds[0]);
+  const UV target(0.35, 3.0);
+  const double c = std::acos(std::cos(0.35) * std::cos(0.35) + std::sin(0.35) * std::sin(0.35) * std::cos(3.0));
+  const double exact = R * c * std::sqrt(delta + 1 / R);
+  std::vector<UV> path;
+  const auto r = AG::trace_anisotropic_geodesic_path(field, mc, seeds, target, std::back_inserter(path));
+  ASSERT_TRUE(r.reached) << r.reason;
+  EXPECT_NEAR(r.ag_length, exact, 0.02 * exact) << "g(target) " << r.g_target << ", steps " << r.number_of_steps;
+  std::vector<Traits::Point_3> xyz;
+  const double length_3d = AG::parametric_path_to_3d(sphere, path.begin(), path.end(), std::back_inserter(xyz));
+  EXPECT_NEAR(length_3d, R * c, 0.02 * R * c);
+  double closest = 10;  // the great circle passes within 0.35 - c/2 of the pole
+  for(const auto& p : xyz) closest = std::min(closest, std::acos(std::min(1.0, p.z() / R)));
+  EXPECT_LT(closest, 0.1);
 }
 
 // An unstaggered grid puts nodes on the poles, where G is singular: the metric must say where.

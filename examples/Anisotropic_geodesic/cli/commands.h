@@ -24,6 +24,8 @@ struct Invocation
 
 /// `distance`: the distance field from seeds on a domain (for now the plane, 2D or 3D).
 int run_distance(const Invocation& in);
+int run_path(const Invocation& in);
+int run_curvature(const Invocation& in);
 /// `demo`: a gallery of built-in cases, with an index.html.
 int run_demo(const Invocation& in);
 

@@ -13,6 +13,7 @@
 #include "common_options.h"
 #include "output.h"
 #include "plane_problem.h"
+#include "surface_problem.h"
 
 #include <chrono>
 #include <cmath>
@@ -99,6 +100,49 @@ Demo_case plane_case(const std::string& name, const std::string& group, const st
           [what](const Json& s) { return accuracy_caption(what, s); }};
 }
 
+Surface_metric_spec metric_spec(const std::string& text, double delta)
+{
+  return parse_surface_metric(text, std::to_string(delta), std::nullopt);
+}
+
+Surface_problem surface_case(const std::string& spec, std::array<int, 2> grid, double delta,
+                             std::vector<std::array<double, 2>> seeds, std::vector<std::array<double, 2>> targets)
+{
+  Surface_problem p(make_surface("surface", spec));
+  p.surface_spec = spec;
+  p.grid = grid;
+  p.metric = metric_spec("curvature", delta);
+  p.seeds = std::move(seeds);
+  p.targets = std::move(targets);
+  p.probes = p.targets;
+  for(const char* m : {"isotropic", "curvature", "difference"}) p.compare.push_back(metric_spec(m, delta));
+  return p;
+}
+
+std::string path_caption(const Json& s)
+{
+  std::string c;
+  const Json& list = s.contains("comparison") ? s["comparison"] : Json::array();
+  for(const auto& m : list) {
+    c += (c.empty() ? "" : "; ") + m["metric"]["type"].get<std::string>();
+    if(!m["paths"].empty())
+      c += ": path AG length " + format(m["paths"][0]["ag_length"].get<double>()) + ", 3D length " +
+           format(m["paths"][0]["length_3d"].get<double>());
+  }
+  if(c.empty() && s.contains("paths") && !s["paths"].empty())
+    c = "path AG length " + format(s["paths"][0]["ag_length"].get<double>()) + " (distance " +
+        format(s["paths"][0]["g_target"].get<double>()) + "), 3D length " +
+        format(s["paths"][0]["length_3d"].get<double>());
+  return c;
+}
+
+Demo_case surface_demo(const std::string& name, const std::string& group, Surface_problem p, const Solver_settings& common)
+{
+  p.solver.threads = common.threads;
+  p.solver.verbose = common.verbose;
+  return {name, group, [p](const Output_target& out) { return run_surface_problem(p, out, "path"); }, path_caption};
+}
+
 std::vector<Demo_case> demo_cases(const Solver_settings& common)
 {
   std::vector<Demo_case> cases;
@@ -136,6 +180,27 @@ std::vector<Demo_case> demo_cases(const Solver_settings& common)
   box.probes = {{0.5, 0.5, 0.5}};
   box.solver.stencil = "26";
   cases.push_back(plane_case("box_3d", "3D: the z = 0 slice of a 49x49x49 box", "3D box, anisotropic", box, common));
+
+  // The paper's parametric gallery: isotropic, curvature (MC) and difference-curvature (MDC)
+  // metrics side by side, with the optimal paths from the targets back to the seed.
+  const std::string gallery = "Parametric surfaces: isotropic vs curvature (MC) vs difference-curvature (MDC) "
+                              "metrics, paths from the targets to the seed (paper Fig. 1, 2, 5, 8)";
+  cases.push_back(surface_demo("face", gallery,
+                               surface_case("face", {200, 200}, 0.1, {{0.0, 0.75}}, {{0.0, -0.75}, {-0.75, -0.2}}),
+                               common));
+  cases.push_back(surface_demo("torus", gallery,
+                               surface_case("torus:2,1", {256, 128}, 0.1, {{0.0, 0.0}}, {{2.2, 1.2}, {3.8, 3.3}}),
+                               common));
+  cases.push_back(surface_demo("compound_cylinder", gallery,
+                               surface_case("compound-cylinder:1,2,4", {160, 161}, 0.1, {{0.0, 0.6}},
+                                            {{2.6, 3.4}, {0.0, 3.6}}),
+                               common));
+  Surface_problem sphere = surface_case("sphere:1", {128, 256}, 0.1, {{0.35, 0.0}}, {{0.35, 3.1416}, {2.0, 1.5}});
+  sphere.compare.clear();
+  cases.push_back(surface_demo("sphere_over_the_pole", "Paths: over the pole of the staggered sphere grid, helices on the cylinder", sphere, common));
+  Surface_problem helix = surface_case("cylinder:1.5,4", {192, 161}, 0.1, {{0.0, 1.0}}, {{1.5708, 2.0}, {5.9832, 0.5}});
+  helix.compare.clear();
+  cases.push_back(surface_demo("cylinder_helix", "Paths: over the pole of the staggered sphere grid, helices on the cylinder", helix, common));
   return cases;
 }
 

@@ -12,6 +12,8 @@
 #include "output.h"
 #include "parse_arguments.h"
 #include "plane_problem.h"
+#include "surface_command.h"
+#include "surface_model.h"
 
 #include <iostream>
 
@@ -19,18 +21,29 @@ namespace ag_cli {
 
 namespace {
 
+} // namespace
+
 po::options_description distance_options()
 {
   po::options_description domain("Domain and metric");
   domain.add_options()
     ("help,h", "print this help and exit")
     ("plane", po::bool_switch(), "the plane (2D) or box (3D) domain, [-1,1]^d unless --extent")
-    ("grid", po::value<std::string>(), "grid nodes per axis: NxN or NUxNV (2D), NxNxN (3D); N >= 2")
+    ("surface", po::value<std::string>(), "a parametric surface NAME[:values] (see below); points are (u, v)")
+    ("grid", po::value<std::string>(), "grid nodes per axis: NxN or NUxNV (2D), NxNxN (3D); N >= 2 "
+                                       "(surfaces: default 200x200)")
     ("extent", po::value<std::string>(), "a,b for every axis, or x0,x1,y0,y1[,z0,z1] (default -1,1)")
     ("periodic", po::value<std::string>(), "periodic axes: x, y, xy, ... or none (default none); "
                                            "a periodic axis of extent [a,b] has period b - a")
-    ("metric", po::value<std::string>(), "isotropic (default), or constant:m11=..,m12=..,m22=.. "
-                                         "(3D: m11,m12,m13,m22,m23,m33); unnamed entries are the identity's")
+    ("metric", po::value<std::string>(), "plane: isotropic (default), or constant:m11=..,m12=..,m22=.. "
+                                         "(3D: m11,m12,m13,m22,m23,m33); unnamed entries are the identity's. "
+                                         "surface: isotropic, curvature[:p=1] (MC, default) or "
+                                         "difference[:p=1,delta_dc=0.1,mode=normalised|paper] (MDC)")
+    ("delta", po::value<std::string>(), "surface metrics: delta of s = 1/(delta + |k|), absolute, 1/length (default 0.1)")
+    ("delta-relative", po::value<std::string>(), "surface metrics: delta relative to the bounding-box diagonal "
+                                                 "(delta = value / diagonal)")
+    ("compare", po::value<std::vector<std::string>>(), "surface: also solve with this metric and draw all of them "
+                                                       "side by side in compare.png; repeatable")
     ("seed", po::value<std::vector<std::string>>(), "a seed x,y (3D: x,y,z); repeatable, seed i gets label i")
     ("probe", po::value<std::vector<std::string>>(), "report the distance at x,y (3D: x,y,z); repeatable");
   po::options_description output("Output");
@@ -40,6 +53,8 @@ po::options_description distance_options()
   return all;
 }
 
+namespace {
+
 void print_help(std::ostream& os)
 {
   os << "usage: anisotropic_geodesic distance --plane --grid NxN [--metric M] --seed x,y [--seed ...]\n"
@@ -47,10 +62,13 @@ void print_help(std::ostream& os)
         "Computes the anisotropic geodesic distance sqrt(grad g^T M grad g) = 1 from the seeds and writes\n"
         "DIR/summary.json, DIR/distance.vti (ParaView) and a PNG picture (distance.png; in 3D\n"
         "distance_slice.png, the z slice through the first seed).\n\n"
-     << distance_options() << "\n"
+     << distance_options() << "\nsurfaces (--surface NAME[:values], values positional or key=value):\n"
+     << surface_help() << "\n"
      << "example:\n"
         "  anisotropic_geodesic distance --plane --metric constant:m11=1,m12=0.5,m22=2 --grid 101x101 \\\n"
-        "      --seed 0,0 --probe 0.5,0.25 --out out_plane\n";
+        "      --seed 0,0 --probe 0.5,0.25 --out out_plane\n"
+        "  anisotropic_geodesic distance --surface torus:2,1 --metric curvature --delta 0.1 --grid 256x128 \\\n"
+        "      --seed 0,0 --probe 1.0,0 --out out_torus\n";
 }
 
 Plane_problem read_plane_problem(const po::variables_map& vm)
@@ -90,8 +108,12 @@ int run_distance(const Invocation& in)
     print_help(std::cout);
     return 0;
   }
+  if(vm.count("surface")) {
+    if(vm["plane"].as<bool>()) throw Usage_error("--plane and --surface exclude each other: give one domain");
+    return run_surface_subcommand(vm, in, "distance");
+  }
   if(!vm["plane"].as<bool>())
-    throw Usage_error("missing domain: give --plane (the only domain of this version)");
+    throw Usage_error("missing domain: give --plane or --surface NAME");
   const Plane_problem p = read_plane_problem(vm);
   Output_target out;
   out.directory = required_option(vm, "out", "give the output directory, for instance --out result");

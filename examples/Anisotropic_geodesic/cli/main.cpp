@@ -28,7 +28,9 @@ struct Command
 };
 
 const Command commands[] = {
-  {"distance", "distance field from seeds on a plane or box, with a constant metric", ag_cli::run_distance},
+  {"distance", "distance field from seeds on a plane, a box or a parametric surface", ag_cli::run_distance},
+  {"path", "optimal anisotropic paths from targets back to the seeds on a parametric surface", ag_cli::run_path},
+  {"curvature", "exact curvature, MC and MDC tensors of a parametric surface at a point (JSON)", ag_cli::run_curvature},
   {"demo", "run the built-in gallery of cases into a folder with an index.html", ag_cli::run_demo},
 };
 

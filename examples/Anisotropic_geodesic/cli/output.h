@@ -71,6 +71,12 @@ Picture_info write_distance_png(const Raster& r, const std::string& path);
 /// A round spacing ("1, 2, 2.5 or 5 times a power of ten") giving about `count` steps up to `max`.
 double nice_step(double max, int count);
 
+/// The colour map of the pictures (viridis): `t` in [0, 1] from dark blue to yellow, clamped.
+std::array<unsigned char, 3> colour_of(double t);
+
+/// `v` with four significant digits ("%.4g"), as the pictures' legends print numbers.
+std::string format_number(double v);
+
 } // namespace ag_cli
 
 #endif // AG_CLI_OUTPUT_H

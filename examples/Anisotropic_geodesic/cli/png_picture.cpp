@@ -23,24 +23,32 @@
 
 namespace ag_cli {
 
+// Viridis (matplotlib), sampled at nine points: perceptually uniform and readable in grey.
+// Outside the CImg block: surface_picture.cpp and the PLY colours use it too.
+std::array<unsigned char, 3> colour_of(double t)
+{
+  static const double table[9][3] = {{68, 1, 84},    {71, 44, 122},  {59, 81, 139},  {44, 113, 142}, {33, 144, 141},
+                                     {39, 173, 129}, {92, 200, 99},  {170, 220, 50}, {253, 231, 37}};
+  t = std::isfinite(t) ? std::clamp(t, 0.0, 1.0) * 8 : 0.0;
+  const int i = std::min(int(t), 7);
+  const double f = t - i;
+  std::array<unsigned char, 3> c;
+  for(int k = 0; k < 3; ++k) c[k] = (unsigned char)std::lround((1 - f) * table[i][k] + f * table[i + 1][k]);
+  return c;
+}
+
+std::string format_number(double v)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
 #ifdef AG_HAVE_CIMG
 
 namespace {
 
 typedef std::array<unsigned char, 3> Rgb;
-
-// Viridis (matplotlib), sampled at nine points: perceptually uniform and readable in grey.
-Rgb colour_of(double t)
-{
-  static const double table[9][3] = {{68, 1, 84},    {71, 44, 122},  {59, 81, 139},  {44, 113, 142}, {33, 144, 141},
-                                     {39, 173, 129}, {92, 200, 99},  {170, 220, 50}, {253, 231, 37}};
-  t = std::clamp(t, 0.0, 1.0) * 8;
-  const int i = std::min(int(t), 7);
-  const double f = t - i;
-  Rgb c;
-  for(int k = 0; k < 3; ++k) c[k] = (unsigned char)std::lround((1 - f) * table[i][k] + f * table[i + 1][k]);
-  return c;
-}
 
 double largest_finite(const std::vector<double>& v)
 {
@@ -79,13 +87,6 @@ Rgb pixel_colour(const Raster& r, int x, int y, const Picture_info& info, bool b
       break;
     }
   return c;
-}
-
-std::string format_number(double v)
-{
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
 }
 
 } // namespace

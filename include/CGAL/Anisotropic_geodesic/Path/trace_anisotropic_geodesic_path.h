@@ -85,6 +85,9 @@ struct Path_result
   std::int32_t label = -1;
   /// The number of integration steps, the straight finish included.
   std::size_t number_of_steps = 0;
+  /// How many of these steps were discrete steps to a grid node (where the characteristic flow
+  /// through the interpolated field stalls, see `trace_anisotropic_geodesic_path()`).
+  std::size_t number_of_discrete_steps = 0;
   /// The number of points written to the output iterator.
   std::size_t number_of_points = 0;
   /// The path's own anisotropic cost: the sum over its segments `d` of `sqrt(d^T M^-1 d)`, `M`
@@ -294,27 +297,79 @@ trace_anisotropic_geodesic_path(const Distance_field<Discretization>& field, con
     for(int a = 0; a < D; ++a) c = (std::max)(c, CGAL::abs(v[a]) / d.spacing()[a]);
     return c;
   };
+  // On a grid with poles (a sphere's polar angle) a step may cross a pole: its points are then in
+  // the chart reflected across the pole, where the velocity is that of the reflected point with
+  // its polar component negated (the Jacobian of the reflection).
+  const int pole_axis = d.has_poles() ? d.pole_axis() : -1;
   auto clamp_to_box = [&](Coordinates& x) {
     for(int a = 0; a < D; ++a)
       if(!d.is_periodic(a)) {
+        if(a == pole_axis) continue;  // steps go across the poles (see `across_pole`)
         const FT lo = d.origin()[a], hi = d.origin()[a] + FT(d.sizes()[a] - 1) * d.spacing()[a];
         x[a] = (std::min)(hi, (std::max)(lo, x[a]));
       }
   };
-  // Anisotropic cost of the straight segment from p to p + s, M taken at the midpoint.
+  // Back into the grid's own chart after a step across a pole: the polar angle is reflected and
+  // the azimuth turns by half a period (the point on the surface is the same).
+  auto across_pole = [&](Coordinates& x) {
+    if(pole_axis < 0) return false;
+    const FT h = d.spacing()[pole_axis];
+    const FT lo = d.origin()[pole_axis] - h / FT(2), hi = lo + FT(d.sizes()[pole_axis]) * h;
+    const int az = d.azimuth_axis();
+    if(x[pole_axis] < lo || x[pole_axis] > hi) {
+      x[pole_axis] = FT(2) * (x[pole_axis] < lo ? lo : hi) - x[pole_axis];
+      x[az] += d.period(az) / FT(2);
+      return true;
+    }
+    return false;
+  };
+  // M at y in the chart of y (a point beyond a pole is read at its reflection, whose polar
+  // components change sign: the Jacobian of the reflection).
+  auto tensor_in_chart = [&](const Coordinates& y, Matrix& m) {
+    Coordinates x = y;
+    const bool reflected = across_pole(x);
+    if(!tensor_at(x, m))
+      return false;
+    if(reflected)
+      for(int a = 0; a < D; ++a)
+        if(a != pole_axis) {
+          m(a, pole_axis) = -m(a, pole_axis);
+          m(pole_axis, a) = -m(pole_axis, a);
+        }
+    return true;
+  };
+  // Anisotropic cost of the straight segment from p to p + s: the integral along it of
+  // sqrt(s^T M^-1 s), M interpolated. Composite midpoint rule, the number of pieces doubled until
+  // two levels agree to 1e-4 (at most 64 pieces): across a barrier, where M drops by orders of
+  // magnitude within a cell, a single midpoint can be off by a factor of 2 or more; for a
+  // constant M the first level is exact.
   auto segment_cost = [&](const Coordinates& p, const Coordinates& s) {
-    Matrix m;
-    const Coordinates mid = p + s / FT(2);
-    if(!tensor_at(mid, m) && !tensor_at(p, m))
-      return FT(0);  // unreachable in practice: p itself was a valid point of the path
-    return CGAL::sqrt((std::max)(FT(0), FT(s.dot(m.inverse() * s))));
+    auto piece = [&](const Coordinates& a, const Coordinates& ds) {
+      Matrix m;
+      if(!tensor_in_chart(a + ds / FT(2), m) && !tensor_in_chart(p, m))
+        return FT(0);  // unreachable in practice: p itself was a valid point of the path
+      return CGAL::sqrt((std::max)(FT(0), FT(ds.dot(m.inverse() * ds))));
+    };
+    FT coarse = piece(p, s);
+    for(int n = 2; n <= 64; n *= 2) {
+      const Coordinates ds = s / FT(n);
+      FT fine(0);
+      for(int i = 0; i < n; ++i) fine += piece(p + FT(i) * ds, ds);
+      if(CGAL::abs(fine - coarse) <= FT(1e-4) * fine)
+        return fine;
+      coarse = fine;
+    }
+    return coarse;
   };
   // The unit-speed velocity at x, and g there; false where the field or the gradient fails.
-  auto velocity = [&](const Coordinates& x, Coordinates& v, FT& g) {
-    Coordinates grad;
+  auto velocity = [&](const Coordinates& y, Coordinates& v, FT& g) {
+    Coordinates x = y, grad;
+    const bool reflected = across_pole(x);
     Matrix m;
-    if(!field.interpolate(x, g, grad) || !tensor_at(x, m))
+    if(!field.interpolate(x, g, grad) || !tensor_in_chart(y, m))
       return false;
+    if(reflected)
+      grad[pole_axis] = -grad[pole_axis];  // back to the chart of y
     FT speed2;
     if(direction == Path_direction::CHARACTERISTIC) {
       v = -(m * grad);
@@ -395,7 +450,44 @@ trace_anisotropic_geodesic_path(const Distance_field<Discretization>& field, con
     }
   }
   const FT max_cost = FT(4) * res.g_target + FT(10) * cell_cost;
-  int non_decreasing = 0;
+  // The discrete fallback (see the documentation): the node within `discrete_cells` cells of x
+  // with g(n) < g that minimises g(n) + |n - x|, the cost taken with M frozen at x (the solver's
+  // update of a node freezes M there: this is the stencil neighbour through which the solver
+  // most likely reached x). False if there is none: x is then a true minimum of the field.
+  const FT discrete_cells(2.5);
+  FT max_spacing(0);
+  for(int a = 0; a < D; ++a) max_spacing = (std::max)(max_spacing, d.spacing()[a]);
+  auto discrete_step = [&](Coordinates& to, FT& g_to) {
+    Matrix m;
+    if(!tensor_at(x, m))
+      return false;
+    const Matrix mi = m.inverse();
+    bool found = false;
+    FT best(0);
+    d.for_each_node_near(x, discrete_cells * max_spacing, [&](Node_index n, const Coordinates& dn) {
+      if(!field.is_reached(n) || cells(dn) > discrete_cells || !(field.value(n) < g)) return;
+      const FT c = field.value(n) + CGAL::sqrt((std::max)(FT(0), FT(dn.dot(mi * dn))));
+      if(found && !(c < best)) return;
+      Coordinates y = projection(Coordinates(x + dn)), yr = y, grad;
+      FT gy;
+      across_pole(yr);
+      if(!d.contains(yr) || !field.interpolate(yr, gy, grad) || !(gy < g)) return;
+      found = true;
+      best = c;
+      to = y;
+      g_to = gy;
+    });
+    return found;
+  };
+
+  // Progress control: on the exact solution g decreases by one per unit of tau. Where the
+  // interpolated field is inconsistent with the metric (a local minimum of g behind a barrier
+  // that the solver's wide stencil jumped over) the flow crawls or stops: after
+  // `max_poor_steps` steps in a row with a decrease below `poor_rate * dt`, or when no step
+  // decreases g at all, the path takes a discrete step.
+  const FT poor_rate(0.1);
+  const int max_poor_steps = 5;
+  int poor_steps = 0;
 
   for(;;) {
     const int s = source_in_reach(x);
@@ -417,43 +509,56 @@ trace_anisotropic_geodesic_path(const Distance_field<Discretization>& field, con
 
     Coordinates k1, k2, k3, k4;
     FT gs;
-    if(!velocity(x, k1, gs))
-      return fail(Path_status::LEFT_FIELD, "the field or its gradient is not defined");
-    // At most `step_cells` cells, and not past the source (g decreases by ~1 per unit tau).
-    FT dt = step_cells / (std::max)(cells(k1), FT(1e-300));
-    if(g > FT(0)) dt = (std::min)(dt, g);
-    bool ok = false;
+    bool ok = false, valid = false;
     Coordinates xn;
-    FT gn(0);
-    for(int attempt = 0; attempt < 12 && !ok; ++attempt, dt /= FT(2)) {
-      Coordinates y = x + (dt / FT(2)) * k1;
-      clamp_to_box(y);
-      if(!velocity(y, k2, gs)) continue;
-      y = x + (dt / FT(2)) * k2;
-      clamp_to_box(y);
-      if(!velocity(y, k3, gs)) continue;
-      y = x + dt * k3;
-      clamp_to_box(y);
-      if(!velocity(y, k4, gs)) continue;
-      xn = x + (dt / FT(6)) * (k1 + FT(2) * (k2 + k3) + k4);
-      clamp_to_box(xn);
-      xn = projection(xn);
-      Coordinates grad;
-      if(!d.contains(xn) || !field.interpolate(xn, gn, grad)) continue;
-      ok = true;
+    FT gn(0), dt(0);
+    if(velocity(x, k1, gs)) {
+      // At most `step_cells` cells, and not past the source (g decreases by ~1 per unit tau).
+      dt = step_cells / (std::max)(cells(k1), FT(1e-300));
+      if(g > FT(0)) dt = (std::min)(dt, g);
+      // Every stage must stay within twice the step: at a barrier the speed changes by orders of
+      // magnitude within a cell, and a stage evaluated on the fast side would throw the step
+      // hundreds of cells away. A step must decrease g; otherwise it is halved.
+      const FT stage_cells = FT(2) * step_cells;
+      for(int attempt = 0; attempt < 12 && !ok; ++attempt, dt /= FT(2)) {
+        Coordinates y = x + (dt / FT(2)) * k1;
+        clamp_to_box(y);
+        if(!velocity(y, k2, gs) || cells(dt * k2) > stage_cells) continue;
+        y = x + (dt / FT(2)) * k2;
+        clamp_to_box(y);
+        if(!velocity(y, k3, gs) || cells(dt * k3) > stage_cells) continue;
+        y = x + dt * k3;
+        clamp_to_box(y);
+        if(!velocity(y, k4, gs) || cells(dt * k4) > stage_cells) continue;
+        xn = x + (dt / FT(6)) * (k1 + FT(2) * (k2 + k3) + k4);
+        clamp_to_box(xn);
+        xn = projection(xn);
+        Coordinates grad, xr = xn;
+        across_pole(xr);
+        if(!d.contains(xr) || !field.interpolate(xr, gn, grad)) continue;
+        valid = true;
+        ok = gn < g;
+        if(ok) break;
+      }
     }
-    if(!ok)
-      return fail(Path_status::LEFT_FIELD, "the path leaves the domain or the reached region of the field");
-    // Stall detection: g must decrease; a few flat steps are tolerated (kinks of the
-    // interpolated field), a run of them means the path is stuck.
-    if(!(gn < g)) {
-      if(++non_decreasing > 20)
-        return fail(Path_status::STALLED, "the distance stopped decreasing far from every source");
-    } else {
-      non_decreasing = 0;
+    if(ok && g - gn < poor_rate * dt) {
+      if(++poor_steps > max_poor_steps) ok = false;
+    } else if(ok) {
+      poor_steps = 0;
+    }
+    if(!ok) {
+      // The continuous flow is stuck (or crawls): one discrete step to a lower node.
+      poor_steps = 0;
+      if(!discrete_step(xn, gn)) {
+        if(valid || res.number_of_steps == 0 || field.interpolate(x, gs, k1))
+          return fail(Path_status::STALLED, "the distance stopped decreasing far from every source");
+        return fail(Path_status::LEFT_FIELD, "the path leaves the domain or the reached region of the field");
+      }
+      ++res.number_of_discrete_steps;
     }
     emit(x, xn);
     x = xn;
+    across_pole(x);
     g = gn;
   }
 }

@@ -7,6 +7,7 @@
 #define CGAL_ANISOTROPIC_GEODESIC_PATH_INTERNAL_PATH_TENSOR_INTERPOLATION_H
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <Eigen/StdVector>
 
 #include <cstddef>
@@ -36,6 +37,9 @@ public:
 
   // M at `x`; false if `x` is outside the domain or no stencil node with a positive weight exists.
   // Missing nodes (outside a sparse band) are skipped and the remaining weights renormalised.
+  // The dual tensors N = M^-1 (the cost of a displacement) are interpolated, then inverted: near a
+  // pole of a parameterization M grows like 1 / sin^2(theta) while N stays smooth, so that
+  // interpolating M would make the path cost too low there.
   bool operator()(const Coordinates& x, Matrix& out) const
   {
     constexpr int max_nodes = 16;
@@ -55,7 +59,7 @@ public:
     }
     if(!(total > FT(0)))
       return false;
-    out = sum / total;
+    out = (sum / total).inverse();
     return true;
   }
 
@@ -66,7 +70,7 @@ private:
     if(it != index_.end())
       return tensors_[it->second];
     index_.emplace(n, tensors_.size());
-    tensors_.push_back(Matrix(m_(n, d_.coordinates(n))));
+    tensors_.push_back(Matrix(Matrix(m_(n, d_.coordinates(n))).inverse()));
     return tensors_.back();
   }
 

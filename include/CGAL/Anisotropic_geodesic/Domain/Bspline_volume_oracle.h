@@ -1,0 +1,408 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+
+#ifndef CGAL_ANISOTROPIC_GEODESIC_DOMAIN_BSPLINE_VOLUME_ORACLE_H
+#define CGAL_ANISOTROPIC_GEODESIC_DOMAIN_BSPLINE_VOLUME_ORACLE_H
+
+#include <CGAL/number_utils.h>
+
+#include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/IO/Volume_image.h>
+#include <CGAL/Anisotropic_geodesic/internal/cubic_bspline.h>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_geodesic {
+
+/*!
+\ingroup PkgAnisotropicGeodesicDomains
+
+\brief Options of `Bspline_volume_oracle`.
+*/
+struct Bspline_volume_options
+{
+  /*!
+  `true` (default): interpolating cubic B-spline. The coefficients are obtained by the recursive
+  prefilter of Unser (pole \f$ z = \sqrt 3 - 2 \f$, mirror boundary) along each axis, so that the
+  spline reproduces the voxel values exactly.
+  `false`: approximating cubic B-spline, the voxel values used directly as coefficients. It is a
+  smoothing (the voxel values are not reproduced: at a voxel the spline is
+  \f$ (v_{k-1} + 4 v_k + v_{k+1})/6 \f$ per axis, about \f$ v + h^2 \Delta v / 6 \f$), so the
+  iso-surface moves, by about \f$ h^2 (\kappa_1 + \kappa_2)/6 \f$ towards the inside of a convex
+  part for voxel size \f$ h \f$ on a distance-like image (a sphere of radius \f$ R \f$ shrinks by
+  \f$ h^2/(3R) \f$). Use it only on noisy data.
+  */
+  bool interpolating = true;
+
+  /*!
+  Standard deviation, in world units, of a Gaussian applied to the voxel values before the
+  spline is built (separable, per axis \f$ \sigma / h_a \f$ voxels, truncated at 4 standard
+  deviations, mirror boundary). 0 (default) disables it. Use it for noisy scans: curvature is
+  a second derivative and amplifies voxel noise by \f$ 1/h^2 \f$. Smoothing shifts a curved
+  iso-surface too (by about \f$ \sigma^2 (\kappa_1 + \kappa_2)/2 \f$ for a distance-like image).
+  */
+  double smoothing_sigma = 0;
+
+  /*!
+  `true` (default): the inside of the surface is where the image is above the iso-value (bone in
+  CT, brain tissue in a skull-stripped MRI). `false`: the inside is below it; the oracle then
+  returns the negated spline and the negated iso-value, so that `value(x) - iso_value()` is
+  positive inside in both cases, as `ImplicitSurfaceOracle_3` requires.
+  */
+  bool inside_is_above_iso = true;
+};
+
+/*!
+\ingroup PkgAnisotropicGeodesicDomains
+
+\brief The implicit surface \f$ s(x) = c \f$ of a volume image, where \f$ s \f$ is the tensor
+product cubic B-spline reconstruction of the voxel values.
+
+With voxel coordinates \f$ u = A^{-1}(x - o) \f$ (\f$ A = D\,\mathrm{diag}(h) \f$ from the
+image's direction cosines and anisotropic spacing, \f$ o \f$ its origin),
+\f$ s(x) = \sum_{ijk} c_{ijk}\, \beta^3(u_1 - i)\, \beta^3(u_2 - j)\, \beta^3(u_3 - k) \f$ with
+\f$ \beta^3 \f$ the centred cubic B-spline (`boost::math::cardinal_b_spline<3>`). The gradient and
+Hessian are those of this spline, exactly (tensor products of \f$ \beta^3, \beta^{3\prime},
+\beta^{3\prime\prime} \f$, then the chain rule \f$ \nabla_x s = A^{-T} \nabla_u s \f$,
+\f$ H_x = A^{-T} H_u A^{-1} \f$); \f$ s \f$ is \f$ C^2 \f$, its Hessian is continuous and piecewise
+linear.
+
+Outside the box of voxel centres the image is continued by mirror symmetry about its faces
+(the same boundary as the prefilter), so queries slightly outside `bounding_box()` are
+defined; the normal derivative vanishes on the faces.
+
+Evaluation touches the 4 x 4 x 4 coefficients around the point, with weights computed in
+closed form; it allocates nothing, and costs about 200 multiply-adds with derivatives.
+Construction is linear in the number of voxels (three passes of the recursive prefilter, plus
+\f$ O(\sigma/h) \f$ per voxel for the optional smoothing); the coefficients take
+`(nx+2)(ny+2)(nz+2) * sizeof(Coefficient)` bytes.
+
+\tparam GeomTraits a model of `AnisotropicGeodesicTraits`.
+\tparam Coefficient the storage type of the spline coefficients (`double` by default; `float`
+halves the memory of very large images and rounds values to about 1e-7 relative).
+
+\cgalModels `ImplicitSurfaceOracle_3`
+*/
+template <class GeomTraits, class Coefficient = double>
+class Bspline_volume_oracle
+{
+public:
+  /// \name Types
+  /// @{
+
+  /// The traits class.
+  typedef GeomTraits Traits;
+  /// The number type.
+  typedef typename Traits::FT FT;
+  /// A point or vector of \f$ \mathbb{R}^3 \f$.
+  typedef Eigen::Matrix<FT, 3, 1> Vector;
+  /// A 3 x 3 matrix (the Hessian).
+  typedef Eigen::Matrix<FT, 3, 3> Matrix;
+
+  /// @}
+
+  /// \name Creation
+  /// @{
+
+  /*!
+  Builds the spline of `image` and the surface \f$ s = \f$ `iso`.
+  \throws Invalid_input if the image has fewer than 2 voxels along an axis, `iso` is not finite
+  or not strictly inside the range of the voxel values (the surface would be empty), or
+  `options.smoothing_sigma` is negative or not finite. The messages name the image's
+  `source()`.
+  */
+  template <class ImageFT, class Value>
+  Bspline_volume_oracle(const Volume_image<ImageFT, Value>& image, FT iso,
+                        const Bspline_volume_options& options = Bspline_volume_options())
+    : options_(options)
+  {
+    const std::string who =
+        "Bspline_volume_oracle(" + (image.source().empty() ? std::string("image") : "'" + image.source() + "'") + ")";
+    for(int a = 0; a < 3; ++a) {
+      n_[a] = image.dimensions()[a];
+      if(n_[a] < 2) {
+        std::ostringstream os;
+        os << who << ": the image needs at least 2 voxels along each axis, got " << image.nx() << " x " << image.ny()
+           << " x " << image.nz();
+        throw Invalid_input(os.str());
+      }
+    }
+    const double c = CGAL::to_double(iso);
+    const std::pair<Value, Value> range = image.value_range();
+    const double lo = double(range.first), hi = double(range.second);
+    if(!std::isfinite(c) || !(lo < c && c < hi)) {
+      std::ostringstream os;
+      os << who << ": iso-value " << c << " is not strictly inside the data range [" << lo << ", " << hi
+         << "]: the iso-surface would be empty";
+      throw Invalid_input(os.str());
+    }
+    if(!(std::isfinite(options.smoothing_sigma) && options.smoothing_sigma >= 0)) {
+      std::ostringstream os;
+      os << who << ": smoothing_sigma must be finite and >= 0, got " << options.smoothing_sigma;
+      throw Invalid_input(os.str());
+    }
+    sign_ = options.inside_is_above_iso ? 1.0 : -1.0;
+    iso_ = sign_ * c;
+
+    // World <-> voxel maps in double (the hot path runs in double whatever FT is).
+    Eigen::Matrix3d a;
+    for(int r = 0; r < 3; ++r) {
+      origin_[r] = CGAL::to_double(image.origin()[r]);
+      for(int k = 0; k < 3; ++k) a(r, k) = CGAL::to_double(image.voxel_to_world_matrix()(r, k));
+    }
+    to_voxel_ = a.inverse();
+    axis_aligned_ = (to_voxel_ - Eigen::Matrix3d(to_voxel_.diagonal().asDiagonal())).cwiseAbs().maxCoeff() == 0;
+    const std::pair<typename Volume_image<ImageFT, Value>::Vector, typename Volume_image<ImageFT, Value>::Vector>
+        box = image.bounding_box();
+    for(int k = 0; k < 3; ++k) {
+      box_.first[k] = FT(CGAL::to_double(box.first[k]));
+      box_.second[k] = FT(CGAL::to_double(box.second[k]));
+    }
+
+    build_coefficients(image);
+  }
+
+  /// @}
+
+  /// \name ImplicitSurfaceOracle_3 interface
+  /// @{
+
+  /// The reconstructed function at the world point `x` (negated if `inside_is_above_iso` is `false`).
+  FT value(const Vector& x) const
+  {
+    double u[3], s[3];
+    locate(x, u, s);
+    return FT(sign_ * evaluate_value(u));
+  }
+
+  /*!
+  Value `f`, world gradient and world Hessian at `x`, exact for the spline (negated as
+  `value()` is).
+  */
+  void derivatives(const Vector& x, FT& f, Vector& gradient, Matrix& hessian) const
+  {
+    double u[3], s[3];
+    locate(x, u, s);
+    double v, g[3], h[6]; // h: xx, xy, xz, yy, yz, zz in voxel coordinates
+    evaluate_derivatives(u, v, g, h);
+    // Mirror continuation flips the derivative along reflected axes.
+    for(int a = 0; a < 3; ++a) g[a] *= s[a];
+    h[1] *= s[0] * s[1];
+    h[2] *= s[0] * s[2];
+    h[4] *= s[1] * s[2];
+    Eigen::Vector3d gu(g[0], g[1], g[2]);
+    Eigen::Matrix3d hu;
+    hu << h[0], h[1], h[2], h[1], h[3], h[4], h[2], h[4], h[5];
+    Eigen::Vector3d gx;
+    Eigen::Matrix3d hx;
+    if(axis_aligned_) {
+      const Eigen::Vector3d b = to_voxel_.diagonal();
+      gx = gu.cwiseProduct(b);
+      hx = b.asDiagonal() * hu * b.asDiagonal();
+    } else {
+      gx = to_voxel_.transpose() * gu;
+      hx = to_voxel_.transpose() * hu * to_voxel_;
+    }
+    hx = (0.5 * (hx + hx.transpose())).eval(); // exactly symmetric despite rounding
+    f = FT(sign_ * v);
+    for(int r = 0; r < 3; ++r) {
+      gradient[r] = FT(sign_ * gx[r]);
+      for(int k = 0; k < 3; ++k) hessian(r, k) = FT(sign_ * hx(r, k));
+    }
+  }
+
+  /// The iso-value (negated if `inside_is_above_iso` is `false`): `value(x) - iso_value()` is positive inside.
+  FT iso_value() const { return FT(iso_); }
+
+  /// The world box of the voxel centres, `(min corner, max corner)`.
+  std::pair<Vector, Vector> bounding_box() const { return box_; }
+
+  /// @}
+
+  /// \name Access
+  /// @{
+
+  /// The options used at construction.
+  const Bspline_volume_options& options() const { return options_; }
+  /// The image dimensions `(nx, ny, nz)`.
+  std::array<std::size_t, 3> dimensions() const { return {{n_[0], n_[1], n_[2]}}; }
+  /// Memory held by the coefficients, in bytes.
+  std::size_t memory_bytes() const { return coef_.capacity() * sizeof(Coefficient); }
+  /// The spline coefficient of voxel `(i,j,k)` (before any sign flip). \pre `i < nx`, `j < ny`, `k < nz`.
+  double coefficient(std::size_t i, std::size_t j, std::size_t k) const
+  {
+    return double(coef_[(i + 1) + stride_[1] * (j + 1) + stride_[2] * (k + 1)]);
+  }
+
+  /// @}
+
+private:
+  template <class ImageFT, class Value>
+  void build_coefficients(const Volume_image<ImageFT, Value>& image)
+  {
+    std::vector<double> c(image.values().begin(), image.values().end());
+    const std::size_t dims[3] = {n_[0], n_[1], n_[2]};
+    if(options_.smoothing_sigma > 0) {
+      for(int a = 0; a < 3; ++a) {
+        const double h = CGAL::to_double(image.spacing()[a]);
+        const std::vector<double> kernel = internal::gaussian_kernel(options_.smoothing_sigma / h);
+        if(kernel.size() > 1)
+          internal::for_each_line(c, dims, a, [&kernel](double* p, std::size_t n, std::size_t st, double* tmp) {
+            internal::convolve_line(p, n, st, kernel, tmp);
+          });
+      }
+    }
+    if(options_.interpolating)
+      for(int a = 0; a < 3; ++a) internal::for_each_line(c, dims, a, &internal::bspline_prefilter_line);
+
+    // Padded by one voxel on each side with mirrored coefficients, so that the 4 x 4 x 4 support of
+    // any point of the box is inside the array (no index tests in the evaluation).
+    const std::size_t p[3] = {n_[0] + 2, n_[1] + 2, n_[2] + 2};
+    stride_[0] = 1;
+    stride_[1] = p[0];
+    stride_[2] = p[0] * p[1];
+    coef_.assign(p[0] * p[1] * p[2], Coefficient(0));
+    for(std::size_t k = 0; k < p[2]; ++k) {
+      const std::size_t sk = std::size_t(internal::mirror_index(std::ptrdiff_t(k) - 1, std::ptrdiff_t(n_[2])));
+      for(std::size_t j = 0; j < p[1]; ++j) {
+        const std::size_t sj = std::size_t(internal::mirror_index(std::ptrdiff_t(j) - 1, std::ptrdiff_t(n_[1])));
+        for(std::size_t i = 0; i < p[0]; ++i) {
+          const std::size_t si = std::size_t(internal::mirror_index(std::ptrdiff_t(i) - 1, std::ptrdiff_t(n_[0])));
+          coef_[i + stride_[1] * j + stride_[2] * k] = Coefficient(c[si + n_[0] * (sj + n_[1] * sk)]);
+        }
+      }
+    }
+  }
+
+  // Voxel coordinates of x, folded into [0, n-1] by mirror symmetry; s[a] = -1 where the fold
+  // reversed the axis.
+  void locate(const Vector& x, double u[3], double s[3]) const
+  {
+    const Eigen::Vector3d d(CGAL::to_double(x[0]) - origin_[0], CGAL::to_double(x[1]) - origin_[1],
+                            CGAL::to_double(x[2]) - origin_[2]);
+    Eigen::Vector3d v;
+    if(axis_aligned_)
+      v = d.cwiseProduct(to_voxel_.diagonal());
+    else
+      v = to_voxel_ * d;
+    for(int a = 0; a < 3; ++a) {
+      double w = v[a];
+      s[a] = 1.0;
+      const double last = double(n_[a] - 1);
+      if(!(w >= 0.0 && w <= last)) {
+        CGAL_precondition(std::isfinite(w));
+        const double period = 2.0 * last;
+        w = std::fmod(w, period);
+        if(w < 0) w += period;
+        if(w > last) {
+          w = period - w;
+          s[a] = -1.0;
+        }
+      }
+      u[a] = w;
+    }
+  }
+
+  // Base index of the support (padded array) and the per-axis weights.
+  std::size_t support(const double u[3], internal::Cubic_bspline_weights wt[3]) const
+  {
+    std::size_t base = 0;
+    for(int a = 0; a < 3; ++a) {
+      // Cell start i0 in [0, n-2] so that t = u - i0 is in [0, 1]; the padded index of i0 - 1 is i0.
+      double f = std::floor(u[a]);
+      const double top = double(n_[a] - 2);
+      if(f > top) f = top;
+      if(f < 0) f = 0;
+      wt[a].set(u[a] - f);
+      base += std::size_t(f) * stride_[a];
+    }
+    return base;
+  }
+
+  double evaluate_value(const double u[3]) const
+  {
+    internal::Cubic_bspline_weights wt[3];
+    const Coefficient* c0 = coef_.data() + support(u, wt);
+    double v = 0;
+    for(int mz = 0; mz < 4; ++mz) {
+      double bz = 0;
+      for(int my = 0; my < 4; ++my) {
+        const Coefficient* row = c0 + mz * stride_[2] + my * stride_[1];
+        const double ax = double(row[0]) * wt[0].w[0] + double(row[1]) * wt[0].w[1] + double(row[2]) * wt[0].w[2] +
+                          double(row[3]) * wt[0].w[3];
+        bz += ax * wt[1].w[my];
+      }
+      v += bz * wt[2].w[mz];
+    }
+    return v;
+  }
+
+  // Value, voxel-coordinate gradient and Hessian (xx, xy, xz, yy, yz, zz): sums over x first, then
+  // y, then z, carrying only the products each later derivative needs.
+  void evaluate_derivatives(const double u[3], double& v, double g[3], double h[6]) const
+  {
+    internal::Cubic_bspline_weights wt[3];
+    const Coefficient* c0 = coef_.data() + support(u, wt);
+    const internal::Cubic_bspline_weights &wx = wt[0], &wy = wt[1], &wz = wt[2];
+    v = g[0] = g[1] = g[2] = 0;
+    for(int q = 0; q < 6; ++q) h[q] = 0;
+    for(int mz = 0; mz < 4; ++mz) {
+      double b = 0, bx = 0, by = 0, bxx = 0, bxy = 0, byy = 0;
+      for(int my = 0; my < 4; ++my) {
+        const Coefficient* row = c0 + mz * stride_[2] + my * stride_[1];
+        double a = 0, ax = 0, axx = 0;
+        for(int mx = 0; mx < 4; ++mx) {
+          const double cv = double(row[mx]);
+          a += cv * wx.w[mx];
+          ax += cv * wx.d[mx];
+          axx += cv * wx.dd[mx];
+        }
+        b += a * wy.w[my];
+        bx += ax * wy.w[my];
+        by += a * wy.d[my];
+        bxx += axx * wy.w[my];
+        bxy += ax * wy.d[my];
+        byy += a * wy.dd[my];
+      }
+      const double z0 = wz.w[mz], z1 = wz.d[mz], z2 = wz.dd[mz];
+      v += b * z0;
+      g[0] += bx * z0;
+      g[1] += by * z0;
+      g[2] += b * z1;
+      h[0] += bxx * z0;
+      h[1] += bxy * z0;
+      h[2] += bx * z1;
+      h[3] += byy * z0;
+      h[4] += by * z1;
+      h[5] += b * z2;
+    }
+  }
+
+  Bspline_volume_options options_;
+  std::size_t n_[3];
+  std::size_t stride_[3];
+  std::vector<Coefficient> coef_;
+  double sign_ = 1.0;
+  double iso_ = 0;
+  double origin_[3];
+  Eigen::Matrix3d to_voxel_;
+  bool axis_aligned_ = true;
+  std::pair<Vector, Vector> box_;
+};
+
+} // namespace Anisotropic_geodesic
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_GEODESIC_DOMAIN_BSPLINE_VOLUME_ORACLE_H
