@@ -8,6 +8,7 @@
 // Counters: nodes/s (throughput of metric + solve), metric_ms (the metric alone), updates/node.
 
 #include <CGAL/Simple_cartesian.h>
+#include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Parameter_grid.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Height_field_surface.h>

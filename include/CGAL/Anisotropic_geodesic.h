@@ -44,5 +44,9 @@
 #include <CGAL/Anisotropic_geodesic/IO/Volume_image.h>
 #include <CGAL/Anisotropic_geodesic/IO/read_volume_image.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Bspline_volume_oracle.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_domain.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Metric/Mesh_curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/compute_anisotropic_geodesic_distances_on_mesh.h>
 
 #endif // CGAL_ANISOTROPIC_GEODESIC_H

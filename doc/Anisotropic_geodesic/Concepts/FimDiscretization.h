@@ -17,6 +17,7 @@ model of `FimLocalUpdate`) through its stencil.
 
 \cgalHasModel `CGAL::Anisotropic_geodesic::Regular_grid<Traits, D>` (and its aliases
 `CGAL::Anisotropic_geodesic::Regular_grid_2` and `CGAL::Anisotropic_geodesic::Regular_grid_3`)
+\cgalHasModel `CGAL::Anisotropic_geodesic::Triangle_mesh_domain<TriangleMesh, Traits, VertexPointMap>`
 
 \sa `FimLocalUpdate`
 \sa `TensorField`

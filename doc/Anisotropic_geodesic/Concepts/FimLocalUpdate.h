@@ -15,6 +15,8 @@ unique fixed point of the scheme whatever the order of the updates and the numbe
 
 \cgalHasModel `CGAL::Anisotropic_geodesic::Hopf_lax_update<Regular_grid<Traits, D>, TensorField>`
 (the Hopf-Lax update over the simplices of a `CGAL::Anisotropic_geodesic::Grid_stencil`)
+\cgalHasModel `CGAL::Anisotropic_geodesic::Hopf_lax_update<Triangle_mesh_domain<TriangleMesh, Traits, VertexPointMap>, TensorField>`
+(the Hopf-Lax update over the 1-ring triangles of a mesh vertex)
 
 \sa `FimDiscretization`
 \sa `TensorField`

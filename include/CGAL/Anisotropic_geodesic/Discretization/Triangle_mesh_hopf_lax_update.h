@@ -1,0 +1,275 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+
+#ifndef CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_TRIANGLE_MESH_HOPF_LAX_UPDATE_H
+#define CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_TRIANGLE_MESH_HOPF_LAX_UPDATE_H
+
+#include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_domain.h>
+#include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/Solver/Hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/internal/hopf_lax_simplex.h>
+#include <CGAL/Anisotropic_geodesic/internal/symmetric_tensor.h>
+
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_geodesic {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+// Whether a tensor field declares `is_constant = true` (the member is optional).
+template <class F, class = void>
+struct Is_constant_tensor_field_mesh : std::false_type {};
+template <class F>
+struct Is_constant_tensor_field_mesh<F, std::enable_if_t<F::is_constant>> : std::true_type {};
+} // namespace internal
+/// \endcond
+
+/*!
+\ingroup PkgAnisotropicGeodesicDiscretizations
+
+\brief The stencil of the mesh update: the 1-ring of each vertex (an empty tag; the ring
+comes from the mesh).
+*/
+struct One_ring_stencil
+{};
+
+/*!
+\ingroup PkgAnisotropicGeodesicSolver
+
+\brief The Hopf-Lax update on the vertices of a triangle mesh (`Triangle_mesh_domain`), for a
+field of 3 x 3 tangent tensors `M3` given per vertex.
+
+The stencil of vertex `x` is its 1-ring; its simplices are the ring edges `[x, y]` and the
+incident triangles `[x, a, b]`. The candidate of a triangle is the exact minimum over the
+opposite edge `[a, b]` of the linear interpolation of the values plus the cost
+\f$ \sqrt{d^T M3(x)^{-1} d} \f$ of the straight displacement `d` from the edge point to `x`:
+`internal::hopf_lax_simplex()` with the edge vectors `Y = [a - x, b - x]` (3D vectors of the
+triangle's plane) and the 2 x 2 Gram matrix `Y^T M3(x)^{-1} Y`. The 3D tensor is used as is:
+the edges are tangent to the surface up to `O(h^2)`, so only the restriction of `M3` to the
+tangent plane matters to first order; `M3` must nonetheless be positive definite on the whole
+space (give the normal direction any positive value, see `Mesh_curvature_tensor_metric`).
+
+Obtuse triangles: a triangle whose angle at `x` is obtuse in the metric (`(a - x)^T M3^{-1}
+(b - x) < 0`) is not causal: its accepted value can lie below the value of `a` or `b`. The
+update stays monotone and consistent there (it is the exact minimum of the interpolated values
+plus the cost), so the solver still converges to the fixed point of the scheme, provided it
+revisits `x` when `a` or `b` change even if they lie above `x`: `may_depend_downwind()` says so
+for the ring vertices of the non-causal triangles of `x`. No edge is unfolded and the mesh is not modified.
+
+Only the simplices that contain a neighbour whose value changed are evaluated: the solver
+passes their ring positions (`reverse_index(n, i)`, the position of `n` in the ring of its
+`i`-th neighbour, precomputed by the domain).
+
+Every vertex must have at most `max_vertices` = 32 neighbours (the solver keeps one bit per
+stencil vertex in a 32-bit mask): the constructor throws `Invalid_input` naming a vertex of
+higher valence. Remesh or split such vertices
+(`CGAL::Polygon_mesh_processing::isotropic_remeshing()`).
+
+\cgalModels `FimLocalUpdate`
+*/
+template <class TriangleMesh, class Traits_, class VertexPointMap_, class TensorField>
+class Hopf_lax_update<Triangle_mesh_domain<TriangleMesh, Traits_, VertexPointMap_>, TensorField>
+{
+public:
+  /// The discretization.
+  typedef Triangle_mesh_domain<TriangleMesh, Traits_, VertexPointMap_> Discretization;
+  /// The number type.
+  typedef typename Discretization::FT FT;
+  /// The node index.
+  typedef typename Discretization::Node_index Node_index;
+  /// The coordinates.
+  typedef typename Discretization::Coordinates Coordinates;
+  /// The stencil type.
+  typedef One_ring_stencil Stencil;
+  /// The largest ring accepted.
+  static constexpr int max_vertices = 32;
+
+  /// The stencil: the 1-ring.
+  static Stencil default_stencil() { return Stencil(); }
+
+  /*!
+  Prepares the update of the mesh domain `d` for the field `m` of 3 x 3 tensors: evaluates
+  and inverts `m` at every vertex and precomputes the inverse Gram matrix of every incident
+  triangle in that vertex's metric. Linear time.
+  \throws Invalid_input if a tensor is not finite or not symmetric positive definite (naming
+  the vertex), or if a vertex has more than 32 neighbours.
+  */
+  Hopf_lax_update(const Discretization& d, const TensorField& m, const Stencil& = default_stencil())
+    : d_(&d)
+  {
+    const std::size_t nn = d.number_of_nodes();
+    for(Node_index n = 0; n < Node_index(nn); ++n)
+      if(d.ring_size(n) > std::size_t(max_vertices)) {
+        std::ostringstream s;
+        s << "Hopf_lax_update: " << d.describe(n) << " has " << d.ring_size(n)
+          << " neighbours; the mesh update supports at most " << max_vertices
+          << " (remesh, e.g. with Polygon_mesh_processing::isotropic_remeshing)";
+        throw Invalid_input(s.str());
+      }
+    n_.resize(nn);
+    edge_begin_.assign(nn + 1, 0);
+    tri_begin_.assign(nn + 1, 0);
+    noncausal_.assign(nn, 0);
+    all_.assign(nn, 0);
+    constexpr bool constant = internal::Is_constant_tensor_field_mesh<TensorField>::value;
+    internal::Packed_symmetric<FT, 3> n_const{};
+    if(constant) {
+      const Eigen::Matrix<FT, 3, 3> M = m(Node_index(0), d.coordinates(0));
+      n_const = internal::pack<FT, 3>(internal::checked_spd_inverse<FT, 3>(
+          M, [] { return std::string("every vertex (constant field)"); }));
+    }
+    for(Node_index n = 0; n < Node_index(nn); ++n) {
+      if(constant) {
+        n_[n] = n_const;
+      } else {
+        const Eigen::Matrix<FT, 3, 3> M = m(n, d.coordinates(n));
+        n_[n] = internal::pack<FT, 3>(internal::checked_spd_inverse<FT, 3>(M, [&] { return d.describe(n); }));
+      }
+      const auto& N = n_[n];
+      const Coordinates x = d.coordinates(n);
+      const Node_index* r = d.ring(n);
+      const std::size_t rs = d.ring_size(n);
+      std::vector<Coordinates> y(rs);
+      for(std::size_t i = 0; i < rs; ++i) {
+        y[i] = d.coordinates(r[i]) - x;
+        const FT c = CGAL::sqrt(internal::bilinear<FT, 3>(N, y[i], y[i]));
+        edge_cost_.push_back(c);
+        max_step_ = (std::max)(max_step_, CGAL::to_double(c));
+      }
+      edge_begin_[n + 1] = edge_cost_.size();
+      all_[n] = rs == 32 ? ~std::uint32_t(0) : (std::uint32_t(1) << rs) - 1;
+      const auto* t = d.ring_triangles(n);
+      for(std::size_t k = 0; k < d.number_of_ring_triangles(n); ++k) {
+        const Coordinates& ya = y[t[k][0]];
+        const Coordinates& yb = y[t[k][1]];
+        const FT g00 = internal::bilinear<FT, 3>(N, ya, ya), g01 = internal::bilinear<FT, 3>(N, ya, yb),
+                 g11 = internal::bilinear<FT, 3>(N, yb, yb);
+        Triangle tr;
+        tr.i = t[k][0];
+        tr.j = t[k][1];
+        if(!internal::invert_gram_2(g00, g01, g11, tr.q)) {
+          // Numerically flat in this metric: the edges alone serve.
+          tr.a = FT(0);
+          tr.lb = std::numeric_limits<FT>::infinity();
+        } else {
+          tr.q1[0] = tr.q[0] + tr.q[1];
+          tr.q1[1] = tr.q[2] + tr.q[3];
+          tr.a = tr.q1[0] + tr.q1[1];
+          // The N-distance from x to the edge [a, b]: no candidate of the triangle is below
+          // min(v_a, v_b) plus it, so triangles that cannot improve are skipped.
+          const FT ee = g00 - 2 * g01 + g11;
+          FT lam = (g11 - g01) / ee;  // weight of a at the point of [a, b] nearest to x
+          lam = (std::max)(FT(0), (std::min)(FT(1), lam));
+          const FT d2 = lam * lam * g00 + 2 * lam * (1 - lam) * g01 + (1 - lam) * (1 - lam) * g11;
+          tr.lb = FT(1 - 1e-9) * CGAL::sqrt((std::max)(FT(0), d2));
+        }
+        if(g01 < FT(0))  // obtuse at x in the metric: Q_01 > 0
+          noncausal_[n] |= (std::uint32_t(1) << tr.i) | (std::uint32_t(1) << tr.j);
+        tris_.push_back(tr);
+      }
+      tri_begin_[n + 1] = tris_.size();
+    }
+  }
+
+  /// The domain.
+  const Discretization& discretization() const { return *d_; }
+
+  /// Writes the 1-ring of `n` to `out` and returns its size (at most 32).
+  int gather(Node_index n, Node_index* out) const
+  {
+    const Node_index* r = d_->ring(n);
+    const int rs = int(d_->ring_size(n));
+    std::copy(r, r + rs, out);
+    return rs;
+  }
+
+  /*!
+  The new value of `n` from the values `v` of its ring (in the order of `gather()`): the minimum
+  of `best`, of the edge candidates `v_i + |y_i - x|_N` and of the accepted triangle candidates,
+  over the simplices that contain a ring vertex whose bit is set in `changed`; triangles whose
+  lower bound is not below `best` are skipped.
+  */
+  FT evaluate(Node_index n, const FT* v, FT best, std::uint32_t changed = ~std::uint32_t(0)) const
+  {
+    changed &= all_[n];
+    if(changed == 0) return best;
+    const FT inf = std::numeric_limits<FT>::infinity();
+    const FT* cost = &edge_cost_[edge_begin_[n]];
+    for(std::uint32_t bits = changed; bits; bits &= bits - 1) {
+      const int i = __builtin_ctz(bits);
+      const FT c = v[i] + cost[i];
+      if(c < best) best = c;
+    }
+    for(std::size_t k = tri_begin_[n]; k < tri_begin_[n + 1]; ++k) {
+      const Triangle& t = tris_[k];
+      if(!(((changed >> t.i) | (changed >> t.j)) & 1u)) continue;
+      FT vv[2] = {v[t.i], v[t.j]};
+      if(!(vv[0] < inf && vv[1] < inf)) continue;
+      if(!((std::min)(vv[0], vv[1]) + t.lb < best)) continue;
+      FT c;
+      if(internal::hopf_lax_simplex<FT, 2>(t.q, t.q1, t.a, vv, c) && c < best) best = c;
+    }
+    return best;
+  }
+
+  /// The position of `n` in the ring of its `i`-th neighbour `gather(n)[i]`.
+  int reverse_index(Node_index n, int i) const { return d_->ring_reverse(n)[i]; }
+
+  /// Whether ring vertex `j` of `m` lies in a triangle that is obtuse at `m` in its metric (a
+  /// non-causal simplex): then a new value of that vertex may lower `m` even if it is above
+  /// `m`'s value.
+  bool may_depend_downwind(Node_index m, int j) const { return (noncausal_[m] >> j) & 1u; }
+
+  /// The cost `sqrt(d^T M3(n)^-1 d)` of the straight displacement `d` from `n`.
+  FT distance(Node_index n, const Coordinates& d) const
+  {
+    return CGAL::sqrt(internal::bilinear<FT, 3>(n_[n], d, d));
+  }
+
+  /// The largest edge cost over all vertices.
+  double max_step_cost() const { return max_step_; }
+
+  /// The dual tensor `M3^-1` at `n`.
+  Eigen::Matrix<FT, 3, 3> dual_tensor(Node_index n) const { return internal::unpack<FT, 3>(n_[n]); }
+
+  /// The number of vertices with a non-causal (metric-obtuse) incident triangle.
+  std::size_t number_of_noncausal_vertices() const
+  {
+    return std::size_t(std::count_if(noncausal_.begin(), noncausal_.end(), [](std::uint32_t b) { return b != 0; }));
+  }
+
+  /// \cond SKIP_IN_MANUAL
+private:
+  struct Triangle
+  {
+    FT q[4];
+    FT q1[2];
+    FT a;
+    FT lb;
+    std::uint8_t i, j;
+  };
+
+  const Discretization* d_;
+  std::vector<internal::Packed_symmetric<FT, 3>> n_;
+  std::vector<std::size_t> edge_begin_, tri_begin_;
+  std::vector<FT> edge_cost_;
+  std::vector<Triangle> tris_;
+  std::vector<std::uint32_t> noncausal_, all_;  // per node: ring bits in non-causal triangles; all ring bits
+  double max_step_ = 0;
+  /// \endcond
+};
+
+} // namespace Anisotropic_geodesic
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_TRIANGLE_MESH_HOPF_LAX_UPDATE_H

@@ -1,0 +1,461 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+//
+// Tests of the native mesh domain: Triangle_mesh_domain, its Hopf-Lax update, the mesh
+// curvature metrics and the free function.
+//  (a) isotropic distances against CGAL's exact Surface_mesh_shortest_path, side by side with
+//      CGAL's Heat_method_3, on an icosphere, a torus grid mesh and (if present) cactus.off;
+//  (b) the sphere with the curvature metric MC: closed form R * angle * sqrt(delta + 1/R)
+//      (reference_cases.json, closed_form_distances.sphere), observed order over 3 levels;
+//  (c) bad meshes rejected with the element named; two components;
+//  (d) the same values for Sequential_tag and Parallel_tag.
+// Every numeric comparison states beside it why its tolerance is what it is.
+
+// The umbrella header is not included: it carries headers of work in progress elsewhere.
+#include <CGAL/Anisotropic_geodesic/Metric/Constant_tensor_field.h>
+#include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_domain.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Metric/Mesh_curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/compute_anisotropic_geodesic_distances_on_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_shortest_path.h>
+#include <CGAL/boost/graph/generators.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/subdivision_method_3.h>
+
+#include <boost/property_map/function_property_map.hpp>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include "test_support.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace AG = CGAL::Anisotropic_geodesic;
+const double pi = 3.14159265358979323846;
+const double inf = std::numeric_limits<double>::infinity();
+
+template <class K>
+using Mesh = CGAL::Surface_mesh<typename K::Point_3>;
+
+// Icosahedron, Loop-subdivided `levels` times, vertices projected to the sphere of radius R.
+template <class K>
+Mesh<K> icosphere(int levels, double R)
+{
+  Mesh<K> m;
+  CGAL::make_icosahedron(m, typename K::Point_3(0, 0, 0), 1.0);
+  if(levels > 0) CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(levels));
+  for(auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    const double r = std::sqrt(CGAL::to_double(p.x() * p.x() + p.y() * p.y() + p.z() * p.z()));
+    m.point(v) = typename K::Point_3(R * p.x() / r, R * p.y() / r, R * p.z() / r);
+  }
+  return m;
+}
+
+// Torus (R, r) sampled on an nu x nv periodic grid, each quad split along a diagonal.
+template <class K>
+Mesh<K> torus(int nu, int nv, double R, double r)
+{
+  Mesh<K> m;
+  std::vector<typename Mesh<K>::Vertex_index> id(std::size_t(nu) * nv);
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j) {
+      const double u = 2 * pi * i / nu, v = 2 * pi * j / nv;
+      id[std::size_t(i) * nv + j] = m.add_vertex(
+          typename K::Point_3((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)));
+    }
+  auto at = [&](int i, int j) { return id[std::size_t((i + nu) % nu) * nv + (j + nv) % nv]; };
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j) {
+      m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return m;
+}
+
+struct Error_stats
+{
+  double mean = 0, max = 0;
+  std::size_t count = 0;
+};
+
+// Relative errors against `exact` over the vertices at least `min_distance` from the source
+// (near the source relative errors measure the source treatment, not the scheme).
+template <class Mesh_, class Values>
+Error_stats relative_errors(const Mesh_& m, const Values& approx, const Values& exact, double min_distance)
+{
+  Error_stats s;
+  for(auto v : m.vertices()) {
+    const double e = exact[v.idx()];
+    if(!(e >= min_distance)) continue;
+    const double r = std::abs(approx[v.idx()] - e) / e;
+    s.mean += r;
+    s.max = (std::max)(s.max, r);
+    ++s.count;
+  }
+  if(s.count) s.mean /= double(s.count);
+  return s;
+}
+
+template <class K>
+double mean_edge_length(const Mesh<K>& m)
+{
+  double s = 0;
+  for(auto e : m.edges()) s += std::sqrt(CGAL::to_double(CGAL::squared_distance(m.point(m.source(m.halfedge(e))),
+                                                                                 m.point(m.target(m.halfedge(e))))));
+  return s / double(m.number_of_edges());
+}
+
+// FIM distances from vertex `src`; with `ball` > 0 the vertices within Euclidean distance `ball`
+// of the source get their straight-line distance (the solver's point-source initialisation).
+template <class K, class Tag = CGAL::Sequential_tag>
+std::vector<double> fim_isotropic(const Mesh<K>& m, typename Mesh<K>::Vertex_index src, double ball = 0)
+{
+  typedef AG::Triangle_mesh_domain<Mesh<K>> Domain;
+  Domain d(m);
+  AG::Isotropic_mesh_metric<typename Domain::Traits> iso;
+  std::vector<double> out(m.number_of_vertices(), inf);
+  AG::Fast_iterative_method<Domain, AG::Isotropic_mesh_metric<typename Domain::Traits>, Tag> fim(d, iso);
+  AG::Fim_options<double> o;
+  if(ball > 0) {
+    o.initialization_radius = ball;
+    fim.add_source(d.coordinates(d.node(src)));
+  } else {
+    fim.add_source_node(d.node(src));
+  }
+  auto f = fim.solve(o);
+  for(auto v : m.vertices()) out[v.idx()] = f.value(d.node(v));
+  return out;
+}
+
+template <class K>
+std::vector<double> exact_distances(const Mesh<K>& m, typename Mesh<K>::Vertex_index src)
+{
+  typedef CGAL::Surface_mesh_shortest_path_traits<K, Mesh<K>> SP_traits;
+  CGAL::Surface_mesh_shortest_path<SP_traits> sp(m);
+  sp.add_source_point(src);
+  sp.build_sequence_tree();
+  std::vector<double> out(m.number_of_vertices());
+  for(auto v : m.vertices()) out[v.idx()] = CGAL::to_double(sp.shortest_distance_to_source_points(v).first);
+  return out;
+}
+
+template <class K>
+std::vector<double> heat_distances(const Mesh<K>& m, typename Mesh<K>::Vertex_index src)
+{
+  std::vector<double> out(m.number_of_vertices());
+  Mesh<K> copy = m;
+  auto dist = copy.template add_property_map<typename Mesh<K>::Vertex_index, double>("v:heat", 0).first;
+  CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh<K>> hm(copy);
+  hm.add_source(src);
+  hm.estimate_geodesic_distances(dist);
+  for(auto v : copy.vertices()) out[v.idx()] = dist[v];
+  return out;
+}
+
+template <class K>
+void compare_isotropic(const std::string& name, const Mesh<K>& m, typename Mesh<K>::Vertex_index src,
+                       double bound_mean, double bound_max)
+{
+  const double h = mean_edge_length<K>(m);
+  const std::vector<double> exact = exact_distances<K>(m, src);
+  const std::vector<double> fim0 = fim_isotropic<K>(m, src);
+  // The source ball: straight-line distances are exact to a relative (r k)^2 / 24 for curvature
+  // k, so the radius is 4 edges, at most 1 / |k|max (4% at its border, less than the error the
+  // scheme accumulates from a single-vertex source over those 4 edges, measured).
+  double ball = 4 * h, kmax = 0;
+  {
+    AG::Triangle_mesh_domain<Mesh<K>> d(m);
+    const auto c = AG::compute_mesh_principal_curvatures(d)[d.node(src)];
+    kmax = (std::max)(std::abs(c.k1), std::abs(c.k2));
+    ball = (std::min)(ball, 1 / kmax);
+  }
+  const std::vector<double> fim = fim_isotropic<K>(m, src, ball);
+  const std::vector<double> heat = heat_distances<K>(m, src);
+  const Error_stats ef0 = relative_errors(m, fim0, exact, 3 * h);
+  const Error_stats ef = relative_errors(m, fim, exact, 3 * h);
+  const Error_stats eh = relative_errors(m, heat, exact, 3 * h);
+  std::printf("[mesh] %-10s %6zu vertices, h = %.4f: relative error vs exact geodesics (d >= 3h, %zu vertices): "
+              "FIM (vertex source) mean %.3e max %.3e | FIM (ball %.1fh) mean %.3e max %.3e | "
+              "heat method mean %.3e max %.3e (|k|max at the source %.2f)\n",
+              name.c_str(), std::size_t(m.number_of_vertices()), h, ef.count, ef0.mean, ef0.max, ball / h, ef.mean, ef.max,
+              eh.mean, eh.max, kmax);
+  ASSERT_GT(ef.count, std::size_t(0));
+  EXPECT_LE(ef.mean, eh.mean) << name << ": the FIM must be at least as accurate as the heat method (mean)";
+  EXPECT_LT(ef.mean, bound_mean) << name;
+  EXPECT_LT(ef.max, bound_max) << name;
+}
+
+template <class K>
+class Mesh_test : public ::testing::Test
+{};
+typedef ::testing::Types<CGAL::Simple_cartesian<double>, CGAL::Exact_predicates_inexact_constructions_kernel> Kernels;
+TYPED_TEST_SUITE(Mesh_test, Kernels);
+
+// ------------------------------------------------------------------ (a) isotropic vs exact
+
+TYPED_TEST(Mesh_test, IsotropicAgainstExactGeodesicsAndHeatMethod)
+{
+  typedef TypeParam K;
+  // Bounds: about twice the measured figures (printed): the scheme is first order, so these
+  // catch a loss of accuracy of the order of the error itself, not rounding changes.
+  {
+    Mesh<K> m = icosphere<K>(4, 1.0);  // measured: mean 0.5%, max 1.3%
+    compare_isotropic<K>("icosphere", m, *m.vertices().begin(), 0.01, 0.03);
+  }
+  {
+    Mesh<K> m = torus<K>(96, 36, 2.0, 0.7);  // measured: mean 0.9%, max 2.9%
+    compare_isotropic<K>("torus", m, *m.vertices().begin(), 0.02, 0.06);
+  }
+  const std::string cactus = std::string(AG_SOURCE_DIR) + "/data/cache/meshes/cactus.off";
+  Mesh<K> m;
+  if(!std::ifstream(cactus) || !CGAL::IO::read_polygon_mesh(cactus, m)) {
+    std::printf("[mesh] %s absent: real-mesh comparison skipped (run scripts/fetch_data.sh; the file is "
+                "CGAL's data/meshes/cactus.off)\n", cactus.c_str());
+    return;
+  }
+  compare_isotropic<K>("cactus", m, *m.vertices().begin(), 0.05, 0.2);  // measured: mean 2.8%, max 9.9%
+}
+
+// ------------------------------------------------------------------ (b) sphere with MC
+
+// The vertex of `m` nearest to the direction (theta, phi).
+template <class K>
+typename Mesh<K>::Vertex_index nearest_vertex(const Mesh<K>& m, double theta, double phi)
+{
+  const double x = std::sin(theta) * std::cos(phi), y = std::sin(theta) * std::sin(phi), z = std::cos(theta);
+  typename Mesh<K>::Vertex_index best;
+  double bd = inf;
+  for(auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    const double r = std::sqrt(CGAL::to_double(p.x() * p.x() + p.y() * p.y() + p.z() * p.z()));
+    const double d = 1 - (CGAL::to_double(p.x()) * x + CGAL::to_double(p.y()) * y + CGAL::to_double(p.z()) * z) / r;
+    if(d < bd) { bd = d; best = v; }
+  }
+  return best;
+}
+
+template <class K>
+double central_angle(const Mesh<K>& m, typename Mesh<K>::Vertex_index a, typename Mesh<K>::Vertex_index b)
+{
+  const auto& p = m.point(a);
+  const auto& q = m.point(b);
+  const double pq = CGAL::to_double(p.x() * q.x() + p.y() * q.y() + p.z() * q.z());
+  const double pp = CGAL::to_double(p.x() * p.x() + p.y() * p.y() + p.z() * p.z());
+  const double qq = CGAL::to_double(q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
+  return std::acos((std::max)(-1.0, (std::min)(1.0, pq / std::sqrt(pp * qq))));
+}
+
+TYPED_TEST(Mesh_test, SphereCurvatureMetricConvergesToClosedForm)
+{
+  typedef TypeParam K;
+  AG_REQUIRE_REFERENCE();
+  const auto& sph = ref.at("closed_form_distances").at("sphere");
+  const double R = sph.at("R").get<double>(), delta = sph.at("delta").get<double>();
+  typedef AG::Triangle_mesh_domain<Mesh<K>> Domain;
+  // Per level: the largest relative error over the reference pairs (source and target snapped
+  // to the nearest vertices, the closed form evaluated at the snapped vertices' angle).
+  std::vector<double> errors, hs;
+  for(int level = 3; level <= 5; ++level) {
+    Mesh<K> m = icosphere<K>(level, R);
+    Domain d(m);
+    // Curvatures: jet fits of points on the exact sphere; the quadratic fit's error is O(h^2).
+    const auto curv = AG::compute_mesh_principal_curvatures(d);
+    double kerr = 0;
+    for(const auto& c : curv) kerr = (std::max)({kerr, std::abs(c.k1 * R - 1), std::abs(c.k2 * R - 1)});
+    // 642 vertices: h/R ~ 0.08, so a few percent; the normal orientation makes k positive.
+    EXPECT_LT(kerr, 0.05) << "level " << level;
+    AG::Mesh_curvature_tensor_metric<Domain> mc(curv, delta);
+    double worst = 0;
+    for(const auto& pair : sph.at("pairs")) {
+      const auto a = nearest_vertex<K>(m, pair.at("from_theta_phi")[0].get<double>(), pair.at("from_theta_phi")[1].get<double>());
+      const auto b = nearest_vertex<K>(m, pair.at("to_theta_phi")[0].get<double>(), pair.at("to_theta_phi")[1].get<double>());
+      // The closed form of the JSON at its own angle reproduces its value (10 digits).
+      const double angle_ref = pair.at("central_angle").get<double>();
+      EXPECT_NEAR(R * angle_ref * std::sqrt(delta + 1 / R), pair.at("AG_MC").get<double>(), 1e-8);
+      const double exact = R * central_angle<K>(m, a, b) * std::sqrt(delta + 1 / R);
+      AG::Fast_iterative_method<Domain, AG::Mesh_curvature_tensor_metric<Domain>, CGAL::Sequential_tag> fim(d, mc);
+      fim.add_source_node(d.node(a));
+      const auto f = fim.solve();
+      worst = (std::max)(worst, std::abs(f.value(d.node(b)) - exact) / exact);
+    }
+    errors.push_back(worst);
+    hs.push_back(mean_edge_length<K>(m));
+  }
+  const double order1 = std::log(errors[0] / errors[1]) / std::log(hs[0] / hs[1]);
+  const double order2 = std::log(errors[1] / errors[2]) / std::log(hs[1] / hs[2]);
+  std::printf("[mesh] sphere MC, max relative error over the pairs: %.3e %.3e %.3e (h = %.4f %.4f %.4f), "
+              "observed orders %.2f %.2f\n", errors[0], errors[1], errors[2], hs[0], hs[1], hs[2], order1, order2);
+  // A first-order scheme from a single-vertex source: the error falls like h log(1/h) (method
+  // notes, section 5: observed orders about 0.7); 0.5 leaves room for the snapping of the
+  // pairs to vertices, and the finest level must be within 2% (about 100 vertices per unit angle).
+  EXPECT_GT(order1, 0.5);
+  EXPECT_GT(order2, 0.5);
+  EXPECT_LT(errors[2], 0.02);
+}
+
+// ------------------------------------------------------------------ (c) bad meshes
+
+TYPED_TEST(Mesh_test, BadMeshesAreRejectedWithTheElementNamed)
+{
+  typedef TypeParam K;
+  typedef typename K::Point_3 P;
+  typedef AG::Triangle_mesh_domain<Mesh<K>> Domain;
+  {
+    Mesh<K> m;
+    auto a = m.add_vertex(P(0, 0, 0)), b = m.add_vertex(P(1, 0, 0)), c = m.add_vertex(P(1, 1, 0)),
+         e = m.add_vertex(P(0, 1, 0));
+    m.add_face(a, b, c, e);
+    AG_EXPECT_INVALID(Domain(m), "face 0 has 4 vertices");
+  }
+  {
+    Mesh<K> m;
+    auto a = m.add_vertex(P(0, 0, 0)), b = m.add_vertex(P(1, 0, 0)), c = m.add_vertex(P(0, 1, 0));
+    m.add_face(a, b, c);
+    m.add_vertex(P(5, 5, 5));
+    AG_EXPECT_INVALID(Domain(m), "vertex 3 is isolated");
+  }
+  {
+    Mesh<K> m;
+    auto a = m.add_vertex(P(0, 0, 0)), b = m.add_vertex(P(1, 0, 0)), c = m.add_vertex(P(2, 0, 0)),
+         e = m.add_vertex(P(0, 1, 0));
+    m.add_face(a, b, e);
+    m.add_face(b, c, e);
+    m.add_face(a, c, b);  // collinear
+    AG_EXPECT_INVALID(Domain(m), "face 2 is degenerate");
+  }
+  {
+    // Two triangles that share only vertex 0.
+    Mesh<K> m;
+    auto o = m.add_vertex(P(0, 0, 0));
+    auto a = m.add_vertex(P(1, 0, 0)), b = m.add_vertex(P(0, 1, 0));
+    auto c = m.add_vertex(P(-1, 0, 0.5)), e = m.add_vertex(P(0, -1, 0.5));
+    ASSERT_NE(m.add_face(o, a, b), Mesh<K>::null_face());
+    ASSERT_NE(m.add_face(o, c, e), Mesh<K>::null_face());
+    AG_EXPECT_INVALID(Domain(m), "vertex 0 is non-manifold");
+  }
+  {
+    // A fan of 40 triangles: valence 40 > 32, rejected by the update (the domain accepts it).
+    Mesh<K> m;
+    auto o = m.add_vertex(P(0, 0, 1));
+    std::vector<typename Mesh<K>::Vertex_index> r;
+    for(int i = 0; i < 40; ++i) r.push_back(m.add_vertex(P(std::cos(2 * pi * i / 40), std::sin(2 * pi * i / 40), 0)));
+    for(int i = 0; i < 40; ++i) m.add_face(o, r[i], r[(i + 1) % 40]);
+    Domain d(m);
+    AG::Isotropic_mesh_metric<typename Domain::Traits> iso;
+    AG_EXPECT_INVALID((AG::Fast_iterative_method<Domain, AG::Isotropic_mesh_metric<typename Domain::Traits>>(d, iso)),
+                      "vertex 0 (0, 0, 1) has 40 neighbours");
+  }
+  {
+    // A user tensor that is not positive definite at one vertex.
+    Mesh<K> m = icosphere<K>(1, 1.0);
+    Domain d(m);
+    typedef Eigen::Matrix<double, 3, 3> M3;
+    std::vector<M3> t(m.number_of_vertices(), M3::Identity());
+    t[5](2, 2) = -1;
+    auto map = boost::make_function_property_map<typename Mesh<K>::Vertex_index>(
+        [&](typename Mesh<K>::Vertex_index v) { return t[v.idx()]; });
+    typedef AG::Mesh_vertex_tensor_metric<Domain, decltype(map)> User;
+    User user(d, map);
+    AG_EXPECT_INVALID((AG::Fast_iterative_method<Domain, User>(d, user)), "vertex 5 ");
+  }
+}
+
+TYPED_TEST(Mesh_test, SeveralComponentsLeaveTheOthersUnreached)
+{
+  typedef TypeParam K;
+  typedef AG::Triangle_mesh_domain<Mesh<K>> Domain;
+  Mesh<K> m = icosphere<K>(3, 1.0);
+  Mesh<K> other = icosphere<K>(2, 0.5);
+  for(auto v : other.vertices()) {
+    const auto& p = other.point(v);
+    other.point(v) = typename K::Point_3(p.x() + 3, p.y(), p.z());
+  }
+  CGAL::copy_face_graph(other, m);
+  Domain d(m);
+  AG::Isotropic_mesh_metric<typename Domain::Traits> iso;
+  auto dist = m.template add_property_map<typename Mesh<K>::Vertex_index, double>("v:d", -1).first;
+  std::vector<typename Mesh<K>::Vertex_index> src{*m.vertices().begin()};
+  const auto f = AG::compute_anisotropic_geodesic_distances_on_mesh<CGAL::Sequential_tag>(d, iso, src, dist);
+  EXPECT_TRUE(f.statistics().converged);
+  EXPECT_EQ(f.statistics().reached_nodes, std::size_t(642));  // the first sphere only
+  std::size_t unreached = 0;
+  for(auto v : m.vertices()) {
+    EXPECT_EQ(dist[v], f.value(d.node(v)));  // the map holds the field's values
+    if(std::isinf(dist[v])) ++unreached;
+  }
+  EXPECT_EQ(unreached, std::size_t(162));
+}
+
+// ------------------------------------------------------------------ (d) threads, interpolation
+
+TYPED_TEST(Mesh_test, ThreadCountDoesNotChangeTheValues)
+{
+  typedef TypeParam K;
+  typedef AG::Triangle_mesh_domain<Mesh<K>> Domain;
+  Mesh<K> m = icosphere<K>(5, 2.0);
+  Domain d(m);
+  AG::Mesh_curvature_tensor_metric<Domain> mc(d, 0.1);
+  AG::Fast_iterative_method<Domain, AG::Mesh_curvature_tensor_metric<Domain>, CGAL::Sequential_tag> seq(d, mc);
+  AG::Fast_iterative_method<Domain, AG::Mesh_curvature_tensor_metric<Domain>, CGAL::Parallel_tag> par(d, mc);
+  for(int s = 0; s < 3; ++s) {
+    const auto p = d.coordinates(typename Domain::Node_index(1000 * s + 7));
+    seq.add_source(p, s);
+    par.add_source(p, s);
+  }
+  AG::Fim_options<double> o;
+  o.number_of_threads = 2;
+  const auto a = seq.solve(o);
+  const auto b = par.solve(o);
+  EXPECT_EQ(a.statistics().reached_nodes, d.number_of_nodes());
+  // The solver's result is a pure function of the state at each iteration: identical bits.
+  EXPECT_EQ(a.values(), b.values());
+  EXPECT_EQ(a.labels(), b.labels());
+}
+
+TYPED_TEST(Mesh_test, InterpolationReproducesLinearFunctions)
+{
+  typedef TypeParam K;
+  typedef AG::Triangle_mesh_domain<Mesh<K>> Domain;
+  Mesh<K> m = torus<K>(24, 12, 2.0, 0.7);
+  Domain d(m);
+  // A linear function of the position is reproduced exactly by barycentric interpolation on a
+  // face, and its gradient is the tangential part of (1, 2, 3) in the face's plane.
+  const Eigen::Vector3d c(1, 2, 3);
+  std::vector<double> values(d.number_of_slots(), inf);
+  for(std::uint32_t n = 0; n < d.number_of_nodes(); ++n) values[n] = c.dot(d.coordinates(n));
+  AG::Distance_field<Domain> f(d, values, std::vector<std::int32_t>(d.number_of_slots(), 0), AG::Fim_statistics());
+  for(auto face : m.faces()) {
+    auto h = m.halfedge(face);
+    const Eigen::Vector3d x0 = d.coordinates(d.node(m.source(h))), x1 = d.coordinates(d.node(m.target(h))),
+                          x2 = d.coordinates(d.node(m.target(m.next(h))));
+    const Eigen::Vector3d p = 0.2 * x0 + 0.3 * x1 + 0.5 * x2, nrm = (x1 - x0).cross(x2 - x0).normalized();
+    double v;
+    Eigen::Vector3d g;
+    ASSERT_TRUE(f.interpolate(p, v, g));
+    EXPECT_NEAR(v, c.dot(p), 1e-12);  // rounding only
+    EXPECT_LT((g - (c - nrm * nrm.dot(c))).norm(), 1e-10);
+  }
+  EXPECT_FALSE(d.contains(Eigen::Vector3d(0, 0, 0)));  // the torus's hole
+  double v;
+  Eigen::Vector3d g;
+  EXPECT_FALSE(f.interpolate(Eigen::Vector3d(0, 0, 5), v, g));
+}
+
+} // namespace
