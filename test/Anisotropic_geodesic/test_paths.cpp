@@ -7,7 +7,7 @@
 // solved distance field, against the closed forms of shared/reference/reference_cases.json
 // (path_tests, closed_form_distances.cylinder, torus.top_circle_AG), with the observed
 // convergence of the path's own cost, and its documented behaviour (nearest of several sources,
-// periodic seams, projection, step cap, input validation). Every test body runs on
+// periodic seams, projection, step cap, input validation, thin barriers of the metric). Every test body runs on
 // Simple_cartesian<double> and EPICK.
 //
 // Every numeric comparison states beside it why its tolerance is what it is.
@@ -18,10 +18,15 @@
 // The headers used, not the umbrella: this suite does not depend on unrelated modules.
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Parameter_grid.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Compound_cylinder.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Height_field_surface.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surfaces.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Constant_tensor_field.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/Metric/Difference_curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/Metric/Tensor_field_from_functor.h>
 #include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 #include <CGAL/Anisotropic_geodesic/compute_anisotropic_geodesic_distances.h>
@@ -403,6 +408,125 @@ TYPED_TEST(Paths, TorusPathCostMatchesFieldAndConverges)
   std::cout << "torus generic target: |ag_length - g_target| " << gap[0] << " " << gap[1] << " " << gap[2]
             << ", order " << gap_order << "\n";
   EXPECT_GT(gap_order, 0.5);
+}
+
+// ------------------------------------------------------------------ thin barriers
+
+// Largest step of a path, in cells along any axis.
+template <class Path>
+double largest_step_in_cells(const Path& path, double h)
+{
+  double worst = 0;
+  for(std::size_t i = 1; i < path.size(); ++i)
+    worst = std::max(worst, double((path[i] - path[i - 1]).template lpNorm<Eigen::Infinity>()) / h);
+  return worst;
+}
+
+// A barrier two nodes thick: M = I except M = eps I on the rows y = 0 and y = 0.02 (the band
+// -0.01 < y < 0.03 of the functor), eps = 1e-6, so that a slow cell costs h / sqrt(eps) = 20
+// against 0.02 for a fast one: the tensor drops by six orders of magnitude from one node to the
+// next, as the difference-curvature metric does across a change of curvature. The solver's
+// 16-neighbour stencil jumps over the last slow row (the node at y = 0.04 is reached from y = 0
+// with its own fast M), so that the row y = 0.02 is a ridge of g and the interpolated field has a
+// valley just above it which the characteristic flow cannot leave: the tracer must step across.
+// Reference: the exact cost T of the step-function metric (slow for -0.01 < y < 0.03), the
+// minimum over the crossing abscissae of a broken line (a convex function, ternary searches).
+TYPED_TEST(Paths, ThinBarrierIsCrossedAtItsCost)
+{
+  typedef Types<TypeParam> T;
+  typedef typename T::Traits Traits;
+  typedef typename T::Coordinates C;
+  const double eps = 1e-6, lo = -0.01, hi = 0.03, h = 0.02, slow = 1 / std::sqrt(eps);
+  const double slow_cell = h * slow;  // 20
+  auto band = [=](const C& x) {
+    Eigen::Matrix<double, 2, 2> m = Eigen::Matrix<double, 2, 2>::Identity();
+    if(x[1] > lo && x[1] < hi) m *= eps;
+    return m;
+  };
+  const auto metric = AG::make_tensor_field<Traits, 2>(band);
+  const typename T::Grid grid({101, 101}, {h, h}, C(-1, -1));
+  const std::vector<C> sources{C(0, -0.6)};
+  const auto field = AG::compute_anisotropic_geodesic_distances<CGAL::Sequential_tag>(grid, metric, sources);
+
+  auto ternary = [](auto f, double a, double b) {
+    for(int i = 0; i < 200; ++i) {
+      const double m1 = a + (b - a) / 3, m2 = b - (b - a) / 3;
+      if(f(m1) < f(m2)) b = m2; else a = m1;
+    }
+    return f((a + b) / 2);
+  };
+  for(const C& target : {C(0, 0.6), C(0.5, 0.6)}) {
+    const C s = sources[0];
+    auto cost = [&](double a, double b) {
+      return std::hypot(a - s[0], lo - s[1]) + slow * std::hypot(b - a, hi - lo) +
+             std::hypot(target[0] - b, target[1] - hi);
+    };
+    const double exact =
+      ternary([&](double a) { return ternary([&](double b) { return cost(a, b); }, -1, 1); }, -1, 1);
+    typename T::Path path;
+    const auto r = AG::trace_anisotropic_geodesic_path(field, metric, sources, target, std::back_inserter(path));
+    std::cout << "thin barrier, target (" << target[0] << ", " << target[1] << "): ag_length " << r.ag_length
+              << ", g_target " << r.g_target << ", exact step-metric cost " << exact << ", " << r.number_of_steps
+              << " steps (" << r.number_of_discrete_steps << " discrete)\n";
+    ASSERT_TRUE(r.reached) << r.reason;
+    EXPECT_EQ(path.back(), sources[0]);
+    // The solver's jump over the last slow row saves one slow cell (~1% of a cell otherwise).
+    EXPECT_NEAR(r.g_target, exact - slow_cell, 0.02 * exact);
+    // No step jumps the barrier: the integration moves at most half a cell (each of its stages
+    // at most 2 cells), the discrete step and the straight finish 2.5 cells.
+    EXPECT_LE(largest_step_in_cells(path, h), 2.5 + 1e-9);
+    // The path crosses both slow rows, whose cell costs one slow cell whatever the interpolation;
+    // in the two cells straddling the band edges the interpolated metric is ambiguous: from ~0
+    // (M interpolated: the fast node dominates) to 2/3 of a slow cell each (M^-1 interpolated),
+    // against 1/2 for the step metric. So a perpendicular crossing costs between
+    // exact - slow_cell and exact + slow_cell / 3; the discrete step crosses the slow rows
+    // obliquely (up to 2 cells sideways), hence slow_cell / 2 (measured: +0.33 and +0.42 slow
+    // cells with M^-1 interpolated), and 2% for the fast parts (first-order field).
+    // A tracer that skipped through the barrier (an RK stage on the fast side throwing the
+    // step across) cost 3.2 here, and one stuck in the valley never arrived.
+    EXPECT_GT(r.ag_length, exact - slow_cell - 0.02 * exact);
+    EXPECT_LT(r.ag_length, exact + slow_cell / 2 + 0.02 * exact);
+    EXPECT_GT(r.ag_length, 0.98 * r.g_target);  // never cheaper than the field (beyond its error)
+  }
+}
+
+// The difference-curvature metric MDC (delta = delta_DC = 0.1) on the compound cylinder
+// (1, 2, 4) at 160 x 161 nodes: its barriers at the ends of the junction (v = 1.5 and 2.5) are
+// two nodes thick where M_vv drops from 10 to 7e-6, and the solver's wide stencil jumps the
+// second one, leaving a valley of g above each. The tracer used to crawl in the valley at
+// v = 2.52 until its step cap (4210 steps, ag_length 3.05 for g = 46.8); on the face-like
+// surface (200 x 200) it circled in a pit (5000 steps, ag_length 64 for g = 19.8).
+TYPED_TEST(Paths, DifferenceCurvatureBarriersAreCrossed)
+{
+  typedef Types<TypeParam> T;
+  typedef typename T::Traits Traits;
+  typedef typename T::Coordinates C;
+  auto check = [](const auto& surface, int nu, int nv, const C& seed, const std::vector<C>& targets,
+                  const char* name) {
+    typedef std::decay_t<decltype(surface)> Surface;
+    const typename T::Grid grid = AG::make_parameter_grid(surface, nu, nv);
+    const AG::Difference_curvature_tensor_metric<Surface, typename T::Grid> mdc(surface, grid, 0.1, 0.1);
+    const std::vector<C> sources{seed};
+    const auto field = AG::compute_anisotropic_geodesic_distances<CGAL::Sequential_tag>(grid, mdc, sources);
+    for(const C& target : targets) {
+      typename T::Path path;
+      const auto r = AG::trace_anisotropic_geodesic_path(field, mdc, sources, target, std::back_inserter(path));
+      std::cout << name << ", target (" << target[0] << ", " << target[1] << "): ag_length " << r.ag_length
+                << ", g_target " << r.g_target << ", " << r.number_of_steps << " steps ("
+                << r.number_of_discrete_steps << " discrete)\n";
+      ASSERT_TRUE(r.reached) << name << ": " << r.reason;
+      // About 2 steps per cell along a path of at most ~2 grid diagonals.
+      EXPECT_LT(r.number_of_steps, std::size_t(2 * (nu + nv)));
+      EXPECT_GT(r.ag_length, 0.98 * r.g_target);  // not cheaper than the field (beyond its error)
+      // Each barrier crossed costs up to a slow cell more than the field says (see
+      // ThinBarrierIsCrossedAtItsCost); here about 10 on the compound cylinder, whose two
+      // barriers are 20% of g each: a path that circles costs far more.
+      EXPECT_LT(r.ag_length, 2 * r.g_target);
+    }
+  };
+  check(AG::Compound_cylinder<Traits>(1, 2, 4), 160, 161, C(0, 0.6), {C(2.6, 3.4), C(0, 3.6)},
+        "compound cylinder");
+  check(AG::Face_like_surface<Traits>(1.0), 200, 200, C(0, 0.75), {C(0, -0.75)}, "face");
 }
 
 // ------------------------------------------------------------------ stops and validation

@@ -90,8 +90,10 @@ struct Path_result
   std::size_t number_of_discrete_steps = 0;
   /// The number of points written to the output iterator.
   std::size_t number_of_points = 0;
-  /// The path's own anisotropic cost: the sum over its segments `d` of `sqrt(d^T M^-1 d)`, `M`
-  /// interpolated at the segment's midpoint. Equals `g_target` up to the discretization error.
+  /// The path's own anisotropic cost: the sum over its segments `d` of the integral along the
+  /// segment of `sqrt(d^T M^-1 d)`, `M` interpolated (a composite midpoint rule refined until it
+  /// agrees to 1e-4). Equals `g_target` up to the discretization error; across a barrier of the
+  /// metric only a few nodes thick it can exceed it by about one slow cell per barrier.
   FT ag_length = FT(0);
   /// The interpolated distance at the target.
   FT g_target = FT(0);
@@ -139,13 +141,30 @@ the optimal path is not orthogonal to the level sets. The velocity is normalised
 anisotropic speed (`sqrt(v^T M^-1 v) = 1`), so `tau` is the path's own cost and `g` decreases by
 about one per unit of `tau` on the exact solution. The integration uses the classical
 fourth-order Runge-Kutta method with `g` and `grad g` from `Distance_field::interpolate()`
-(multilinear) and `M` at any point from the nodal tensors of `metric` combined with the same
-interpolation weights (a convex combination of SPD tensors, hence SPD: any `TensorField` model
-works). A step moves at most `accuracy` cells along every axis and never more, in `tau`, than the
-distance left; a step that leaves the field is halved. Non-periodic axes clamp the path to the
-domain box (a path that meets the border slides along it). Within `threshold_distance` cells of a
-source the path ends with a straight segment to it; the source chosen is the nearest one, in the
-metric at the current point, among those within that radius.
+(multilinear) and `M` at any point from the nodal tensors of `metric` (their inverses `M^-1`
+combined with the same interpolation weights, then inverted: a convex combination of SPD
+tensors, hence SPD, so any `TensorField` model works). A step moves at most `accuracy` cells
+along every axis, each of its Runge-Kutta stages at most four times that, and never more, in `tau`,
+than the distance left; a step that leaves the field, or does not decrease `g`, is halved.
+Non-periodic axes clamp the path to the domain box (a path that meets the border slides along
+it). Within `threshold_distance` cells of a source the path ends with a straight segment to it;
+the source chosen is the nearest one, in the metric at the current point, among those within
+that radius.
+
+<b>Discrete steps across barriers.</b> Where the metric drops by orders of magnitude within a
+cell or two (the difference-curvature metric across a change of curvature), the solver's wide
+stencil can reach a node from beyond a barrier row, with the node's own fast tensor: that row is
+then a ridge of `g` and the interpolated field has a local minimum (a valley) on its far side
+that no continuous flow leaves. Where no halved step decreases `g`, or where 5 steps in a row
+decrease it by less than a tenth of the step first tried (on the exact solution `g` decreases by
+one per unit of `tau`), the path takes one discrete step: a straight segment to the reached node
+within 2.5 cells with a lower `g` that minimises `g(node) + |node - x|` (the cost with `M` frozen
+at the current point `x`, as in the solver's update: the stencil neighbour through which the
+solver most likely reached `x`). `Path_result::number_of_discrete_steps` counts them; if there
+is no such node the tracer stops (`Path_status::STALLED`). Every segment is charged its cost
+in the interpolated metric (see `Path_result::ag_length`), so a path across a barrier costs what
+crossing it costs, which can exceed `g(target)`: the solver's jump over the last slow row saves
+about one slow cell.
 
 <b>Periodic axes.</b> The points are written as *unwrapped*, continuous coordinates: the first is
 `target` as given, the next ones follow the integration, and a path that crosses the seam leaves
@@ -483,8 +502,8 @@ trace_anisotropic_geodesic_path(const Distance_field<Discretization>& field, con
   // Progress control: on the exact solution g decreases by one per unit of tau. Where the
   // interpolated field is inconsistent with the metric (a local minimum of g behind a barrier
   // that the solver's wide stencil jumped over) the flow crawls or stops: after
-  // `max_poor_steps` steps in a row with a decrease below `poor_rate * dt`, or when no step
-  // decreases g at all, the path takes a discrete step.
+  // `max_poor_steps` steps in a row with a decrease below `poor_rate` times the step first
+  // tried, or when no step decreases g at all, the path takes a discrete step.
   const FT poor_rate(0.1);
   const int max_poor_steps = 5;
   int poor_steps = 0;
@@ -511,15 +530,19 @@ trace_anisotropic_geodesic_path(const Distance_field<Discretization>& field, con
     FT gs;
     bool ok = false, valid = false;
     Coordinates xn;
-    FT gn(0), dt(0);
-    if(velocity(x, k1, gs)) {
+    FT gn(0), dt(0), dt0(0);
+    const bool have_velocity = velocity(x, k1, gs);
+    if(have_velocity) {
       // At most `step_cells` cells, and not past the source (g decreases by ~1 per unit tau).
       dt = step_cells / (std::max)(cells(k1), FT(1e-300));
       if(g > FT(0)) dt = (std::min)(dt, g);
-      // Every stage must stay within twice the step: at a barrier the speed changes by orders of
-      // magnitude within a cell, and a stage evaluated on the fast side would throw the step
-      // hundreds of cells away. A step must decrease g; otherwise it is halved.
-      const FT stage_cells = FT(2) * step_cells;
+      dt0 = dt;
+      // Every stage must stay within four times the step: at a barrier the speed changes by
+      // orders of magnitude within a cell, and a stage evaluated on the fast side would throw the
+      // step hundreds of cells away. (Unit-cost velocities differ in cells by the square root of
+      // the tensor's condition number: 4 leaves smooth fields of anisotropy up to 16 untouched.)
+      // A step must decrease g; otherwise it is halved.
+      const FT stage_cells = FT(4) * step_cells;
       for(int attempt = 0; attempt < 12 && !ok; ++attempt, dt /= FT(2)) {
         Coordinates y = x + (dt / FT(2)) * k1;
         clamp_to_box(y);
@@ -541,7 +564,9 @@ trace_anisotropic_geodesic_path(const Distance_field<Discretization>& field, con
         if(ok) break;
       }
     }
-    if(ok && g - gn < poor_rate * dt) {
+    // Measured against the step first tried: on a kink of the field that the flow cannot leave
+    // (the edge of a local minimum) the accepted steps are halved many times and crawl along it.
+    if(ok && g - gn < poor_rate * dt0) {
       if(++poor_steps > max_poor_steps) ok = false;
     } else if(ok) {
       poor_steps = 0;
@@ -550,9 +575,11 @@ trace_anisotropic_geodesic_path(const Distance_field<Discretization>& field, con
       // The continuous flow is stuck (or crawls): one discrete step to a lower node.
       poor_steps = 0;
       if(!discrete_step(xn, gn)) {
-        if(valid || res.number_of_steps == 0 || field.interpolate(x, gs, k1))
-          return fail(Path_status::STALLED, "the distance stopped decreasing far from every source");
-        return fail(Path_status::LEFT_FIELD, "the path leaves the domain or the reached region of the field");
+        if(!have_velocity)
+          return fail(Path_status::LEFT_FIELD, "the field or its gradient is not defined");
+        if(!valid)
+          return fail(Path_status::LEFT_FIELD, "the path leaves the domain or the reached region of the field");
+        return fail(Path_status::STALLED, "the distance stopped decreasing far from every source");
       }
       ++res.number_of_discrete_steps;
     }

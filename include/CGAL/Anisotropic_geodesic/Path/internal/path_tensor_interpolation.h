@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 /// \cond SKIP_IN_MANUAL
@@ -37,9 +38,11 @@ public:
 
   // M at `x`; false if `x` is outside the domain or no stencil node with a positive weight exists.
   // Missing nodes (outside a sparse band) are skipped and the remaining weights renormalised.
-  // The dual tensors N = M^-1 (the cost of a displacement) are interpolated, then inverted: near a
-  // pole of a parameterization M grows like 1 / sin^2(theta) while N stays smooth, so that
-  // interpolating M would make the path cost too low there.
+  // M itself is interpolated, like the solver, which takes each node's own M: across a thin slow
+  // barrier (a curvature change seen by MDC) the path then costs what the solved field says.
+  // Within two cells of a pole the dual tensors N = M^-1 are interpolated instead, then inverted:
+  // there M grows like 1 / sin^2(theta) while N stays smooth, and interpolating M would make the
+  // path cheaper than the distance.
   bool operator()(const Coordinates& x, Matrix& out) const
   {
     constexpr int max_nodes = 16;
@@ -49,35 +52,47 @@ public:
     const int k = d_.interpolation_stencil(x, nodes, w, gw);
     if(k == 0)
       return false;
+    const bool dual = near_pole(x);
     Matrix sum = Matrix::Zero();
     FT total(0);
     for(int i = 0; i < k; ++i) {
       if(!(w[i] > FT(0)) || nodes[i] == Discretization::null_node)
         continue;
-      sum += w[i] * nodal(nodes[i]);
+      const std::pair<Matrix, Matrix>& t = nodal(nodes[i]);
+      sum += w[i] * (dual ? t.second : t.first);
       total += w[i];
     }
     if(!(total > FT(0)))
       return false;
-    out = (sum / total).inverse();
+    out = dual ? Matrix((sum / total).inverse()) : Matrix(sum / total);
     return true;
   }
 
 private:
-  const Matrix& nodal(Node_index n) const
+  bool near_pole(const Coordinates& x) const
+  {
+    if(!d_.has_poles()) return false;
+    const int a = d_.pole_axis();
+    const FT h = d_.spacing()[a], lo = d_.origin()[a] - h / FT(2), hi = lo + FT(d_.sizes()[a]) * h;
+    return x[a] < lo + FT(2) * h || x[a] > hi - FT(2) * h;
+  }
+
+  // (M, M^-1) of node n, computed once.
+  const std::pair<Matrix, Matrix>& nodal(Node_index n) const
   {
     auto it = index_.find(n);
     if(it != index_.end())
       return tensors_[it->second];
     index_.emplace(n, tensors_.size());
-    tensors_.push_back(Matrix(Matrix(m_(n, d_.coordinates(n))).inverse()));
+    const Matrix m(m_(n, d_.coordinates(n)));
+    tensors_.emplace_back(m, Matrix(m.inverse()));
     return tensors_.back();
   }
 
   const Discretization& d_;
   const TensorField& m_;
   mutable std::unordered_map<Node_index, std::size_t> index_;
-  mutable std::vector<Matrix, Eigen::aligned_allocator<Matrix>> tensors_;
+  mutable std::vector<std::pair<Matrix, Matrix>, Eigen::aligned_allocator<std::pair<Matrix, Matrix>>> tensors_;
 };
 
 } // namespace internal
