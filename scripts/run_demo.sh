@@ -22,6 +22,10 @@ fi
 cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DAG_BUILD_EXAMPLES=ON
 cmake --build "$BUILD_DIR" -j "$JOBS" --target anisotropic_geodesic
 
+# The real data of the demo (skull, brain): downloaded once into data/cache/. A failure only
+# skips those cases (the demo says so), it does not stop the demo.
+bash scripts/fetch_data.sh || echo "run_demo: scripts/fetch_data.sh failed; the skull and brain cases will be skipped" >&2
+
 mkdir -p "$OUT"
 "$BUILD_DIR/bin/anisotropic_geodesic" demo --out "$OUT"
 

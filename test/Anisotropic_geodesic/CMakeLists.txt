@@ -31,7 +31,7 @@ foreach(_src IN LISTS AG_TEST_SOURCES)
     AG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AG_SHARED_DIR="${_ag_shared_dir}"
     AG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  if(TARGET anisotropic_geodesic AND _name STREQUAL "test_cli")
+  if(TARGET anisotropic_geodesic AND _name MATCHES "^test_cli")
     # Tests of the command line run the program built in this tree.
     target_compile_definitions(${_name} PRIVATE
       AG_CLI_EXECUTABLE="$<TARGET_FILE:anisotropic_geodesic>")

@@ -128,8 +128,6 @@ TEST(Cli, BadArgumentsGiveOneLineErrors)
   EXPECT_FALSE(fs::exists(out));
 }
 
-#else
-TEST(Cli, NotBuilt) { GTEST_SKIP() << "the command line is not part of this build"; }
 // ---------------------------------------------------------------- parametric surfaces
 
 // `curvature` prints exact geometry: the sphere of radius 2 is umbilic with k = 1/2 (outward
@@ -202,4 +200,6 @@ TEST(Cli, BadSurfaceInputIsReported)
   fs::remove_all(out);
 }
 
+#else
+TEST(Cli, NotBuilt) { GTEST_SKIP() << "the command line is not part of this build"; }
 #endif

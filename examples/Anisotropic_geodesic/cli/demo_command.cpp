@@ -10,6 +10,7 @@
 
 #include "cli_error.h"
 #include "commands.h"
+#include "implicit_command.h"
 #include "common_options.h"
 #include "output.h"
 #include "plane_problem.h"
@@ -201,6 +202,8 @@ std::vector<Demo_case> demo_cases(const Solver_settings& common)
   Surface_problem helix = surface_case("cylinder:1.5,4", {192, 161}, 0.1, {{0.0, 1.0}}, {{1.5708, 2.0}, {5.9832, 0.5}});
   helix.compare.clear();
   cases.push_back(surface_demo("cylinder_helix", "Paths: over the pole of the staggered sphere grid, helices on the cylinder", helix, common));
+  // Implicit surfaces and volume images (issue 4); cases whose data is missing are skipped.
+  for(const Implicit_demo_case& c : implicit_demo_cases(common)) cases.push_back({c.name, c.group, c.run, c.caption});
   return cases;
 }
 

@@ -8,6 +8,8 @@
 
 #include "cli_error.h"
 #include "commands.h"
+#include "implicit_command.h"
+#include "implicit_problem.h"
 #include "common_options.h"
 #include "output.h"
 #include "parse_arguments.h"
@@ -30,8 +32,15 @@ po::options_description distance_options()
     ("help,h", "print this help and exit")
     ("plane", po::bool_switch(), "the plane (2D) or box (3D) domain, [-1,1]^d unless --extent")
     ("surface", po::value<std::string>(), "a parametric surface NAME[:values] (see below); points are (u, v)")
+    ("implicit", po::value<std::string>(), "an implicit surface sphere[:R] | torus[:R,r] | ellipsoid[:a,b,c]; "
+                                           "points are x,y,z, projected onto the surface")
+    ("volume", po::value<std::string>(), "the iso-surface of a volume image FILE (.inr, .inr.gz, .nii, .nii.gz)")
+    ("iso", po::value<std::string>(), "--volume: the iso-value")
+    ("band", po::value<std::string>(), "implicit/volume: band half-width in cells (default 8)")
+    ("smoothing", po::value<std::string>(), "--volume: Gaussian pre-smoothing sigma, world units (default 0)")
     ("grid", po::value<std::string>(), "grid nodes per axis: NxN or NUxNV (2D), NxNxN (3D); N >= 2 "
-                                       "(surfaces: default 200x200)")
+                                       "(surfaces: default 200x200; implicit/volume: N, nodes along the "
+                                       "longest axis of the bounding box, default 128)")
     ("extent", po::value<std::string>(), "a,b for every axis, or x0,x1,y0,y1[,z0,z1] (default -1,1)")
     ("periodic", po::value<std::string>(), "periodic axes: x, y, xy, ... or none (default none); "
                                            "a periodic axis of extent [a,b] has period b - a")
@@ -63,7 +72,8 @@ void print_help(std::ostream& os)
         "DIR/summary.json, DIR/distance.vti (ParaView) and a PNG picture (distance.png; in 3D\n"
         "distance_slice.png, the z slice through the first seed).\n\n"
      << distance_options() << "\nsurfaces (--surface NAME[:values], values positional or key=value):\n"
-     << surface_help() << "\n"
+     << surface_help() << "\nimplicit surfaces and volumes (--implicit NAME[:values] or --volume FILE --iso V):\n"
+     << implicit_help() << "\n"
      << "example:\n"
         "  anisotropic_geodesic distance --plane --metric constant:m11=1,m12=0.5,m22=2 --grid 101x101 \\\n"
         "      --seed 0,0 --probe 0.5,0.25 --out out_plane\n"
@@ -107,6 +117,11 @@ int run_distance(const Invocation& in)
   if(vm.count("help")) {
     print_help(std::cout);
     return 0;
+  }
+  if(has_implicit_domain(vm)) {
+    if(vm["plane"].as<bool>() || vm.count("surface"))
+      throw Usage_error("--implicit / --volume exclude --plane and --surface: give one domain");
+    return run_implicit_subcommand(vm, in, "distance");
   }
   if(vm.count("surface")) {
     if(vm["plane"].as<bool>()) throw Usage_error("--plane and --surface exclude each other: give one domain");

@@ -6,6 +6,7 @@
 #include "surface_command.h"
 
 #include "cli_error.h"
+#include "implicit_command.h"
 #include "parse_arguments.h"
 #include "surface_model.h"
 #include "surface_problem.h"
@@ -142,6 +143,10 @@ int run_path(const Invocation& in)
               << "  anisotropic_geodesic path --surface cylinder:1.5,2 --metric curvature --seed 0,0.5 \\\n"
                  "      --target 1.5708,1.5 --out out_helix\n";
     return 0;
+  }
+  if(has_implicit_domain(vm)) {
+    if(vm.count("surface")) throw Usage_error("--implicit / --volume exclude --surface: give one domain");
+    return run_implicit_subcommand(vm, in, "path");
   }
   if(!vm.count("surface"))
     throw Usage_error("missing --surface: paths are traced on a parametric surface (--surface NAME)");
