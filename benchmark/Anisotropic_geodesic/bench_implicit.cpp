@@ -8,7 +8,8 @@
 // Counters, split as the issue asks: reconstruction (read + spline prefilter + smoothing), band
 // (make_implicit_band), metric (one MV evaluation at every band node, the cost the solver pays per
 // node update), solve (the FIM, MV evaluated on the fly); band nodes, nodes/s of the solve, peak
-// memory (process VmHWM, reset before each run) and the band's bricks.
+// memory (process VmHWM, reset before each run) and the band's bricks. The solver setup includes
+// the evaluation of MV at every band node (in parallel), the solve the iterations only.
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
@@ -116,10 +117,13 @@ void Brain200(benchmark::State& state)
   }
   reset_peak_memory();
   const auto t = std::chrono::steady_clock::now();
-  const auto image = AG::IO::read_volume_image<double>(path);
-  AG::Bspline_volume_options bo;
-  bo.smoothing_sigma = 2;
-  const AG::Bspline_volume_oracle<Traits> oracle(image, 50, bo);
+  // The image is dropped once the spline is built: the oracle keeps only its coefficients.
+  const AG::Bspline_volume_oracle<Traits> oracle = [&] {
+    const auto image = AG::IO::read_volume_image<double>(path);
+    AG::Bspline_volume_options bo;
+    bo.smoothing_sigma = 2;
+    return AG::Bspline_volume_oracle<Traits>(image, 50, bo);
+  }();
   const double reconstruction = seconds_since(t);
   band_metric_solve(state, oracle, 200, P3(0, -17, 80.3), reconstruction);
 }

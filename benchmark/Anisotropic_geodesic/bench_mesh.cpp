@@ -7,7 +7,7 @@
 // to 158k vertices, or an icosphere of 164k vertices if data/cache/meshes/cactus.off is absent):
 // FIM isotropic and curvature-metric solves from one source vertex, against CGAL's
 // Heat_method_3 (precomputation, then one query) and Surface_mesh_shortest_path (one source's
-// sequence tree), measured in the same run.
+// sequence tree), measured in the same run; and a path traced face to face on the solved field.
 //
 //   bench_mesh --benchmark_counters_tabular=true
 
@@ -15,6 +15,7 @@
 #include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Mesh_curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
+#include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path_on_mesh.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
@@ -28,8 +29,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -129,6 +132,30 @@ void BM_fim_isotropic_parallel(benchmark::State& state) { fim_solve<Iso, CGAL::P
 void BM_fim_mc_sequential(benchmark::State& state) { fim_solve<MC, CGAL::Sequential_tag>(state, *data().mc); }
 void BM_fim_mc_parallel(benchmark::State& state) { fim_solve<MC, CGAL::Parallel_tag>(state, *data().mc); }
 
+// One MC path from the vertex half-way through the node order (far from the source on the
+// Hilbert curve) back to the source.
+void BM_mesh_path_mc(benchmark::State& state)
+{
+  const Data& d = data();
+  AG::Fast_iterative_method<Domain, MC, CGAL::Sequential_tag> fim(*d.domain, *d.mc);
+  const Domain::Node_index s = d.domain->node(source_vertex());
+  fim.add_source_node(s);
+  const auto field = fim.solve();
+  const std::vector<Domain::Coordinates> sources = {d.domain->coordinates(s)};
+  const Domain::Coordinates target = d.domain->coordinates(Domain::Node_index(d.domain->number_of_nodes() / 2));
+  double points = 0, reached = 0;
+  for(auto _ : state) {
+    std::vector<Domain::Coordinates> path;
+    const auto r = AG::trace_anisotropic_geodesic_path_on_mesh(field, *d.mc, sources, target, std::back_inserter(path));
+    points = double(path.size());
+    reached = r.reached ? 1 : 0;
+    benchmark::DoNotOptimize(path.data());
+  }
+  label(state);
+  state.counters["points"] = points;
+  state.counters["reached"] = reached;
+}
+
 void BM_heat_method_precomputation(benchmark::State& state)
 {
   const Data& d = data();
@@ -172,6 +199,7 @@ BENCHMARK(BM_fim_isotropic_sequential)->Unit(benchmark::kMillisecond)->Iteration
 BENCHMARK(BM_fim_isotropic_parallel)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK(BM_fim_mc_sequential)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_fim_mc_parallel)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_mesh_path_mc)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_heat_method_precomputation)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_heat_method_query)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_shortest_path_tree)->Unit(benchmark::kMillisecond)->Iterations(1);

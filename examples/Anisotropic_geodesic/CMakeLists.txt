@@ -36,6 +36,13 @@ if(AG_CLI_SOURCES)
     target_include_directories(anisotropic_geodesic SYSTEM PRIVATE "${AG_CIMG_INCLUDE_DIR}")
     target_compile_definitions(anisotropic_geodesic PRIVATE cimg_display=0 cimg_use_png AG_HAVE_CIMG=1)
     target_link_libraries(anisotropic_geodesic PRIVATE PNG::PNG)
+    if(AG_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      # CImg's fonts are namespace-scope statics referenced from inline functions; GCC 12's ASan puts
+      # each such global in a COMDAT section of its own, and linking several TUs that include CImg
+      # fails ("defined in discarded section"). Skip ASan's global-buffer instrumentation in the
+      # command line only (heap, stack and UB checks stay on; the library tests keep everything).
+      target_compile_options(anisotropic_geodesic PRIVATE --param=asan-globals=0)
+    endif()
   else()
     message(STATUS "anisotropic_geodesic: CImg or libpng not found, no PNG pictures (AG_HAVE_CIMG undefined).")
   endif()

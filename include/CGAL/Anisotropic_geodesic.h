@@ -38,6 +38,11 @@
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
 #include <CGAL/Anisotropic_geodesic/compute_anisotropic_geodesic_distances.h>
 #include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path.h>
+#include <CGAL/Anisotropic_geodesic/Segmentation/segment_into_shape_clusters.h>
+#include <CGAL/Anisotropic_geodesic/Segmentation/parametric_grid_maps.h>
+#include <CGAL/Anisotropic_geodesic/Segmentation/mesh_vertex_maps.h>
+#include <CGAL/Anisotropic_geodesic/Signature/shape_cluster_signature.h>
+#include <CGAL/Anisotropic_geodesic/Signature/match_shape_clusters.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_vtk_image.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_ply.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_vtk_polyline.h>
@@ -48,5 +53,8 @@
 #include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Mesh_curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/compute_anisotropic_geodesic_distances_on_mesh.h>
+#include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path_on_mesh.h>
+#include <CGAL/Anisotropic_geodesic/Metric/Mesh_difference_curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Geometry_image_surface.h>
 
 #endif // CGAL_ANISOTROPIC_GEODESIC_H

@@ -1220,6 +1220,52 @@ TEST(InvalidInput, FunctorTensorNotSpdAtOneNode)
   AG_EXPECT_INVALID((Fim<Grid3, Field3>(g3, tf3)), "non-finite");
 }
 
+// The tensors are prepared by several threads with Parallel_tag: the error must name the same
+// node as the sequential preparation (the first bad node in slot order, although later blocks
+// may be processed first), and a valid field must give bit-identical distances.
+TEST(InvalidInput, ParallelPreparationNamesTheSameNode)
+{
+  const Grid2 g({200, 150}, {0.01, 0.01}, Vec2(0, 0));
+  // Non-SPD on a scattered set of nodes, in many blocks.
+  auto bad = [](const Vec2& x) -> Mat2 {
+    Mat2 m = Mat2::Identity();
+    const int i = int(std::lround(x[0] / 0.01)), j = int(std::lround(x[1] / 0.01));
+    if(i > 40 && (i * 7 + j * 13) % 97 == 3) m(0, 0) = -1 - 0.001 * i;
+    return m;
+  };
+  const auto tf = AG::make_tensor_field<Traits, 2>(bad);
+  typedef decltype(tf) Field;
+  auto message = [&](auto tag) {
+    try {
+      Fim<Grid2, Field, decltype(tag)> fim(g, tf);
+    } catch(const AG::Invalid_input& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string seq = message(CGAL::Sequential_tag());
+  EXPECT_THAT(seq, ::testing::HasSubstr("not symmetric positive definite"));
+  // The first bad node in slot order: the smallest (block, local index) among the bad nodes.
+  Grid2::Node_index first = Grid2::null_node;
+  for(Grid2::Node_index n = 0; n < g.number_of_slots() && first == Grid2::null_node; ++n)
+    if(g.is_node(n) && bad(g.coordinates(n))(0, 0) < 0) first = n;
+  ASSERT_NE(first, Grid2::null_node);
+  EXPECT_THAT(seq, ::testing::HasSubstr(g.describe(first)));
+#ifdef CGAL_LINKED_WITH_TBB
+  for(int run = 0; run < 5; ++run) EXPECT_EQ(message(CGAL::Parallel_tag()), seq);
+  const auto sw = AG::make_tensor_field<Traits, 2>(Swirl_tensor());
+  typedef decltype(sw) Swirl_field;
+  Fim<Grid2, Swirl_field, CGAL::Sequential_tag> fs(g, sw);
+  Fim<Grid2, Swirl_field, CGAL::Parallel_tag> fp(g, sw);
+  EXPECT_EQ(fs.local_update().max_step_cost(), fp.local_update().max_step_cost());
+  fs.add_source(Vec2(1.003, 0.7));
+  fp.add_source(Vec2(1.003, 0.7));
+  const auto a = fs.solve(), b = fp.solve();
+  ASSERT_EQ(a.values().size(), b.values().size());
+  EXPECT_TRUE(a.values() == b.values());  // exactly, not to a tolerance
+#endif
+}
+
 TEST(InvalidInput, Sources)
 {
   const Grid2 g = cube_grid<2>(11, 1.0);

@@ -477,6 +477,108 @@ TYPED_TEST(Implicit, BandNodeCountAndCulling)
     }
 }
 
+// A binary phantom with sharp edges, as a skull-stripped scan: a ball and a thin slab, 100 inside
+// and 0 outside.
+double sharp_phantom(const Eigen::Vector3d& x)
+{
+  const bool ball = (x - Eigen::Vector3d(0.5, -0.3, 0.2)).norm() < 9.3;
+  const bool slab = std::abs(x[2] + 2.1) < 1.4 && std::abs(x[0]) < 13.2 && std::abs(x[1]) < 11.7;
+  return (ball || slab) ? 100.0 : 0.0;
+}
+
+// A sphere of radius 1 whose profile tanh(12 (1 - |x|)) is flat a few cells away from the surface.
+struct Steep_sphere_functor
+{
+  template <class T>
+  T operator()(const T& x, const T& y, const T& z) const
+  {
+    using std::sqrt;
+    using std::tanh;
+    return tanh(T(12) * (T(1) - sqrt(x * x + y * y + z * z)));
+  }
+};
+
+// The bricks of `band`'s bounding grid that hold band nodes but that the rule "cull from the jet
+// at the brick's center" (Taylor bound, factor 1.5: the culling before the fix) would skip.
+template <class Oracle, class Grid>
+int bricks_dropped_by_center_jet(const Oracle& oracle, const Grid& band)
+{
+  typedef typename Oracle::FT FT;
+  typedef typename Oracle::Vector Vector;
+  typedef typename Oracle::Matrix Matrix;
+  const double dx = CGAL::to_double(band.spacing()[0]), w = 8 * dx, rb = std::sqrt(3.0) * 3.5 * dx;
+  int dropped = 0;
+  for(std::size_t b = 0; b < band.number_of_blocks(); ++b) {
+    const auto i0 = band.grid_index(typename Grid::Node_index(b * Grid::block_size));
+    Vector c;
+    for(int a = 0; a < 3; ++a)
+      c[a] = band.origin()[a] + FT(0.5 * (i0[a] + (std::min)(i0[a] + 7, band.sizes()[a] - 1))) * band.spacing()[a];
+    FT f;
+    Vector g;
+    Matrix H;
+    oracle.derivatives(c, f, g, H);
+    const double bound = 1.5 * ((w + rb) * std::sqrt(CGAL::to_double(g.squaredNorm())) +
+                                std::sqrt(CGAL::to_double(H.squaredNorm())) * (rb * rb / 2 + w * rb));
+    if(std::abs(CGAL::to_double(f - oracle.iso_value())) > bound) ++dropped;
+  }
+  return dropped;
+}
+
+// The brick culling must lose no band node, also where the jet at a brick's center says nothing
+// about the rest of the brick: sharp image edges (the B-spline oracle bounds f and |grad f| over
+// each brick, exactly) and a steep analytic profile (the sign-change guard). Both bands apply the
+// same rule to the same nodes, so they must be equal node for node (no tolerance). The old
+// center-jet rule is shown to drop bricks of these bands, so the comparison can fail.
+TYPED_TEST(Implicit, BandCullingKeepsSharpEdges)
+{
+  typedef AG::Anisotropic_geodesic_traits<TypeParam> Traits;
+  typedef typename Traits::FT FT;
+  typedef Eigen::Matrix<FT, 3, 1> Vector;
+  typedef AG::Regular_grid_3<Traits> Grid;
+  AG::Implicit_band_options<FT> full;
+  full.lipschitz = std::numeric_limits<double>::infinity();
+  auto expect_same_band = [](const Grid& culled, const Grid& all) {
+    ASSERT_EQ(culled.number_of_nodes(), all.number_of_nodes());
+    std::size_t missing = 0;
+    for(std::size_t n = 0; n < all.number_of_slots(); ++n)
+      if(all.is_node(typename Grid::Node_index(n)) &&
+         culled.node(all.grid_index(typename Grid::Node_index(n))) == Grid::null_node)
+        ++missing;
+    EXPECT_EQ(missing, 0u);
+  };
+  const auto image = AG::Volume_image<double, float>::sample(sharp_phantom, {{32, 30, 28}}, Eigen::Vector3d(1, 1, 1),
+                                                             Eigen::Vector3d(-15.5, -14.5, -13.5));
+  int dropped_total = 0;
+  for(double sigma : {0.0, 1.0}) {
+    AG::Bspline_volume_options bo;
+    bo.smoothing_sigma = sigma;
+    const AG::Bspline_volume_oracle<Traits> oracle(image, 50, bo);
+    AG::Implicit_band_statistics sc;
+    const Grid culled = AG::make_implicit_band(oracle, 80, AG::Implicit_band_options<FT>(), &sc);
+    const Grid all = AG::make_implicit_band(oracle, 80, full);
+    const int dropped = bricks_dropped_by_center_jet(oracle, all);
+    std::cout << "sharp phantom, sigma " << sigma << ": " << all.number_of_nodes() << " band nodes, "
+              << sc.candidate_bricks << " of " << sc.bricks << " bricks evaluated; the center-jet rule would drop "
+              << dropped << " of the " << all.number_of_blocks() << " bricks with band nodes\n";
+    EXPECT_LT(sc.candidate_bricks, sc.bricks);  // the culling does cull
+    expect_same_band(culled, all);
+    dropped_total += dropped;
+  }
+  EXPECT_GT(dropped_total, 0);
+  // Analytic oracle without box bounds: the center-jet rule plus the sign-change guard.
+  const auto steep = AG::make_implicit_surface<Traits>(Steep_sphere_functor(), FT(0), Vector(-1.6, -1.6, -1.6),
+                                                       Vector(1.6, 1.6, 1.6));
+  AG::Implicit_band_statistics ss;
+  const Grid culled = AG::make_implicit_band(steep, 81, AG::Implicit_band_options<FT>(), &ss);
+  const Grid all = AG::make_implicit_band(steep, 81, full);
+  const int dropped = bricks_dropped_by_center_jet(steep, all);
+  std::cout << "steep sphere: " << all.number_of_nodes() << " band nodes, " << ss.candidate_bricks << " of "
+            << ss.bricks << " bricks evaluated; the center-jet rule would drop " << dropped << " bricks\n";
+  EXPECT_LT(ss.candidate_bricks, ss.bricks);
+  EXPECT_GT(dropped, 0);
+  expect_same_band(culled, all);
+}
+
 TYPED_TEST(Implicit, ProjectionOntoIsoSurface)
 {
   typedef AG::Anisotropic_geodesic_traits<TypeParam> Traits;

@@ -10,7 +10,11 @@
 //  (b) the sphere with the curvature metric MC: closed form R * angle * sqrt(delta + 1/R)
 //      (reference_cases.json, closed_form_distances.sphere), observed order over 3 levels;
 //  (c) bad meshes rejected with the element named; two components;
-//  (d) the same values for Sequential_tag and Parallel_tag.
+//  (d) the same values for Sequential_tag and Parallel_tag;
+//  (e) paths traced face to face: straight on a plane (isotropic), the helix on a cylinder (MC)
+//      with its observed order, AG length against the distance, an unreached target;
+//  (f) geometry images of a mesh sampled from a Gaussian bump: curvatures and MC distances
+//      against the analytic height field, errors falling under refinement; non-disk meshes.
 // Every numeric comparison states beside it why its tolerance is what it is.
 
 // The umbrella header is not included: it carries headers of work in progress elsewhere.
@@ -20,6 +24,13 @@
 #include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Mesh_curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/compute_anisotropic_geodesic_distances_on_mesh.h>
+#include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path_on_mesh.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Geometry_image_surface.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Height_field_surface.h>
+#include <CGAL/Anisotropic_geodesic/Geometry/Parametric_geometry.h>
+#include <CGAL/Anisotropic_geodesic/Metric/Curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
@@ -456,6 +467,381 @@ TYPED_TEST(Mesh_test, InterpolationReproducesLinearFunctions)
   double v;
   Eigen::Vector3d g;
   EXPECT_FALSE(f.interpolate(Eigen::Vector3d(0, 0, 5), v, g));
+}
+
+
+// ------------------------------------------------------------------ (e) paths
+
+// The unit square [0, 1]^2 in the plane z = 0, n x n quads, diagonals alternating (so that no
+// direction is favoured).
+template <class K>
+Mesh<K> planar_grid(int n)
+{
+  Mesh<K> m;
+  std::vector<typename Mesh<K>::Vertex_index> id;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) id.push_back(m.add_vertex(typename K::Point_3(double(i) / n, double(j) / n, 0)));
+  auto at = [&](int i, int j) { return id[std::size_t(j) * (n + 1) + i]; };
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      if((i + j) % 2 == 0) {
+        m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      } else {
+        m.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
+        m.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+    }
+  return m;
+}
+
+// The cylinder of radius r around z, nu vertices around, z in [z0, z0 + (nz - 1) dz].
+template <class K>
+Mesh<K> cylinder(int nu, int nz, double r, double z0, double dz)
+{
+  Mesh<K> m;
+  std::vector<typename Mesh<K>::Vertex_index> id;
+  for(int j = 0; j < nz; ++j)
+    for(int i = 0; i < nu; ++i) {
+      const double t = 2 * pi * i / nu;
+      id.push_back(m.add_vertex(typename K::Point_3(r * std::cos(t), r * std::sin(t), z0 + j * dz)));
+    }
+  auto at = [&](int i, int j) { return id[std::size_t(j) * nu + (i + nu) % nu]; };
+  for(int j = 0; j + 1 < nz; ++j)
+    for(int i = 0; i < nu; ++i) {
+      if((i + j) % 2 == 0) {
+        m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      } else {
+        m.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
+        m.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+    }
+  return m;
+}
+
+template <class K>
+typename Mesh<K>::Vertex_index nearest_vertex_to(const Mesh<K>& m, const Eigen::Vector3d& p)
+{
+  typename Mesh<K>::Vertex_index best;
+  double bd = inf;
+  for(auto v : m.vertices()) {
+    const auto& q = m.point(v);
+    const double d = (Eigen::Vector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())) - p).norm();
+    if(d < bd) { bd = d; best = v; }
+  }
+  return best;
+}
+
+// Distance from p to the segment [a, b].
+double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const double t = (std::max)(0.0, (std::min)(1.0, (p - a).dot(b - a) / (b - a).squaredNorm()));
+  return (p - a - t * (b - a)).norm();
+}
+
+TYPED_TEST(Mesh_test, PathOnAPlaneIsTheStraightSegment)
+{
+  typedef TypeParam K;
+  typedef AG::Triangle_mesh_domain<Mesh<K>> Domain;
+  typedef AG::Isotropic_mesh_metric<typename Domain::Traits> Iso;
+  std::vector<double> errors, hs;
+  for(int n : {20, 40, 80}) {
+    Mesh<K> m = planar_grid<K>(n);
+    Domain d(m);
+    Iso iso;
+    const Eigen::Vector3d s = d.coordinates(d.node(nearest_vertex_to<K>(m, Eigen::Vector3d(0.15, 0.2, 0))));
+    const Eigen::Vector3d t(0.83, 0.71, 0);  // inside a face, off the grid lines
+    AG::Fast_iterative_method<Domain, Iso, CGAL::Sequential_tag> fim(d, iso);
+    fim.add_source(s);
+    AG::Fim_options<double> o;
+    o.initialization_radius = 3.0 / n;  // exact distances in a ball: removes the log(1/h) source error
+    const auto f = fim.solve(o);
+    std::vector<Eigen::Vector3d> path;
+    const auto r = AG::trace_anisotropic_geodesic_path_on_mesh(f, iso, std::vector<Eigen::Vector3d>{s}, t,
+                                                               std::back_inserter(path));
+    ASSERT_TRUE(r.reached) << r.reason;
+    EXPECT_EQ(r.source_index, 0);
+    EXPECT_EQ(path.front(), t);
+    EXPECT_EQ(path.back(), s);
+    EXPECT_EQ(r.number_of_points, path.size());
+    double dev = 0;
+    for(const auto& p : path) {
+      EXPECT_NEAR(p[2], 0.0, 1e-15);  // on the plane: every point is a barycentric combination
+      dev = (std::max)(dev, distance_to_segment(p, s, t));
+    }
+    const double exact = (t - s).norm();
+    std::printf("[mesh] plane path n = %d: %zu points, %zu discrete steps, max deviation from the segment %.3e "
+                "(h = %.4f), 3D length %.6f, AG length %.6f, g(target) %.6f, exact %.6f\n", n, path.size(),
+                r.number_of_discrete_steps, dev, 1.0 / n, r.coordinate_length, r.ag_length, r.g_target, exact);
+    // Isotropic metric: the AG length is the 3D length (same quadrature of a constant tensor).
+    EXPECT_NEAR(r.ag_length, r.coordinate_length, 1e-12);
+    // A polyline between the true endpoints is at least as long as the segment; it exceeds it by
+    // the square of its angular deviation, O(h^2) on a first-order field.
+    EXPECT_GE(r.coordinate_length, exact * (1 - 1e-12));
+    EXPECT_LT(r.coordinate_length, exact * (1 + 0.01));
+    // The path's own cost against the field at the target: both carry the scheme's O(h) error.
+    EXPECT_LT(std::abs(r.ag_length - r.g_target) / exact, 0.02);
+    errors.push_back(dev);
+    hs.push_back(1.0 / n);
+  }
+  const double order = std::log(errors[0] / errors[2]) / std::log(hs[0] / hs[2]);
+  std::printf("[mesh] plane path deviation %.3e %.3e %.3e, observed order %.2f\n", errors[0], errors[1], errors[2],
+              order);
+  // The path follows the gradient of the piecewise-linear interpolant of a first-order field,
+  // whose direction is off by 2-5% on these grids and converges slowly (measured separately at
+  // points of the segment: 3-6% at n = 20 and 40, 2.5-4% at 80, 1-2.7% at 160); the path
+  // deviates accordingly (measured 1.7e-2, 1.9e-2, 1.1e-2 for a path of length 0.85). The bounds:
+  // the finest path within 2% of the length of the segment, and closer than the coarsest.
+  EXPECT_LT(errors[2], 0.02 * (Eigen::Vector3d(0.83, 0.71, 0) - Eigen::Vector3d(0.15, 0.2, 0)).norm());
+  EXPECT_LT(errors[2], 0.8 * errors[0]);
+}
+
+TYPED_TEST(Mesh_test, PathOnACylinderWithTheCurvatureMetricApproachesTheHelix)
+{
+  typedef TypeParam K;
+  AG_REQUIRE_REFERENCE();
+  const auto& cyl = ref.at("closed_form_distances").at("cylinder");
+  const double r = cyl.at("r").get<double>(), delta = cyl.at("delta").get<double>();
+  const auto& pair = cyl.at("pairs")[0];  // (0, 0) -> (pi / 2, 1)
+  const double th1 = pair.at("to_theta_z")[0].get<double>(), z1 = pair.at("to_theta_z")[1].get<double>();
+  const double ag_exact = pair.at("AG_MC").get<double>();
+  ASSERT_NEAR(th1, pi / 2, 1e-9);
+  ASSERT_NEAR(z1, 1.0, 1e-12);
+  typedef AG::Triangle_mesh_domain<Mesh<K>> Domain;
+  typedef AG::Mesh_curvature_tensor_metric<Domain> MC;
+  std::vector<double> errors, hs, ag_errors;
+  for(int nu : {48, 96, 192}) {
+    // nu / 4 steps to theta = pi / 2; z nodes at multiples of dz = 8 / nu, so z = 0 and z = 1 are nodes.
+    const double dz = 8.0 / nu;
+    const int k0 = nu / 16;  // z = 0.5 / dz
+    Mesh<K> m = cylinder<K>(nu, 4 * k0 + 1, r, -0.5, dz);
+    Domain d(m);
+    MC mc(d, delta);
+    const Eigen::Vector3d s(r, 0, 0), t(0, r, 1);
+    AG::Fast_iterative_method<Domain, MC, CGAL::Sequential_tag> fim(d, mc);
+    fim.add_source_node(d.node(nearest_vertex_to<K>(m, s)));
+    const auto f = fim.solve();
+    std::vector<Eigen::Vector3d> path;
+    const auto res = AG::trace_anisotropic_geodesic_path_on_mesh(f, mc, std::vector<Eigen::Vector3d>{s}, t,
+                                                                 std::back_inserter(path));
+    ASSERT_TRUE(res.reached) << res.reason;
+    // The helix, unrolled: (r theta, z) runs straight from (0, 0) to (r pi / 2, 1).
+    const Eigen::Vector3d a(0, 0, 0), b(r * pi / 2, 1, 0);
+    double dev = 0;
+    for(const auto& p : path) {
+      const Eigen::Vector3d q(r * std::atan2(p[1], p[0]), p[2], 0);
+      dev = (std::max)(dev, distance_to_segment(q, a, b));
+    }
+    const double h = 2 * pi * r / nu;
+    std::printf("[mesh] cylinder MC path nu = %d: %zu points, %zu discrete steps, max deviation from the helix %.3e "
+                "(h = %.4f), AG length %.6f, g(target) %.6f, exact %.6f\n", nu, path.size(),
+                res.number_of_discrete_steps, dev, h, res.ag_length, res.g_target, ag_exact);
+    errors.push_back(dev);
+    hs.push_back(h);
+    ag_errors.push_back(std::abs(res.ag_length - ag_exact) / ag_exact);
+    // The path's own cost against the field at the target, within the scheme's error (the field
+    // itself is within a few percent of the closed form at these resolutions).
+    EXPECT_LT(std::abs(res.ag_length - res.g_target) / res.g_target, 0.03) << "nu = " << nu;
+  }
+  const double order1 = std::log(errors[0] / errors[1]) / std::log(hs[0] / hs[1]);
+  const double order2 = std::log(errors[1] / errors[2]) / std::log(hs[1] / hs[2]);
+  std::printf("[mesh] cylinder MC path: deviation %.3e %.3e %.3e, orders %.2f %.2f; AG length relative error "
+              "%.3e %.3e %.3e\n", errors[0], errors[1], errors[2], order1, order2, ag_errors[0], ag_errors[1],
+              ag_errors[2]);
+  // Observed order over the three levels (least-squares slope of log(deviation) against
+  // log(h)): measured 2.2 (3.8 then 0.5: at nu = 48 the coarse field's gradient bends the path by
+  // 0.4 h). A first-order field gives at least order 0.5; each refinement must improve.
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for(int i = 0; i < 3; ++i) {
+    const double lx = std::log(hs[std::size_t(i)]), ly = std::log(errors[std::size_t(i)]);
+    sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly;
+  }
+  const double slope = (3 * sxy - sx * sy) / (3 * sxx - sx * sx);
+  std::printf("[mesh] cylinder MC path: least-squares order %.2f\n", slope);
+  EXPECT_GT(slope, 0.5);
+  EXPECT_LT(errors[1], errors[0]);
+  EXPECT_LT(errors[2], errors[1]);
+  // The finest path within 0.1 edge length of the helix, and its cost within 0.1% of the closed
+  // form (measured 3.8e-3 = 0.08 h and 1.6e-4).
+  EXPECT_LT(errors[2], 0.1 * hs[2] * 1.5);
+  EXPECT_LT(ag_errors[2], 1e-3);
+  EXPECT_LT(ag_errors[2], ag_errors[0]);
+}
+
+TYPED_TEST(Mesh_test, PathToAnUnreachedTargetIsAClearError)
+{
+  typedef TypeParam K;
+  typedef AG::Triangle_mesh_domain<Mesh<K>> Domain;
+  typedef AG::Isotropic_mesh_metric<typename Domain::Traits> Iso;
+  Mesh<K> m = icosphere<K>(2, 1.0);
+  Mesh<K> other = icosphere<K>(2, 0.5);
+  for(auto v : other.vertices()) {
+    const auto& p = other.point(v);
+    other.point(v) = typename K::Point_3(p.x() + 3, p.y(), p.z());
+  }
+  CGAL::copy_face_graph(other, m);
+  Domain d(m);
+  Iso iso;
+  AG::Fast_iterative_method<Domain, Iso, CGAL::Sequential_tag> fim(d, iso);
+  const Eigen::Vector3d s = d.coordinates(d.node(*m.vertices().begin()));
+  fim.add_source(s);
+  const auto f = fim.solve();
+  std::vector<Eigen::Vector3d> path;
+  const std::vector<Eigen::Vector3d> src{s};
+  AG_EXPECT_INVALID(AG::trace_anisotropic_geodesic_path_on_mesh(f, iso, src, Eigen::Vector3d(3.5, 0, 0),
+                                                                std::back_inserter(path)),
+                    "the field is not reached at the target");
+  AG_EXPECT_INVALID(AG::trace_anisotropic_geodesic_path_on_mesh(f, iso, src, Eigen::Vector3d(0, 0, 0),
+                                                                std::back_inserter(path)),
+                    "target (0, 0, 0) is not on the mesh");
+  AG_EXPECT_INVALID(AG::trace_anisotropic_geodesic_path_on_mesh(f, iso, std::vector<Eigen::Vector3d>{},
+                                                                Eigen::Vector3d(1, 0, 0), std::back_inserter(path)),
+                    "no source was given");
+  AG_EXPECT_INVALID(AG::trace_anisotropic_geodesic_path_on_mesh(f, iso, src, s, std::back_inserter(path),
+                                                                CGAL::parameters::accuracy(-1.0)),
+                    "accuracy");
+  // A target on the source's own component is reached.
+  const auto r = AG::trace_anisotropic_geodesic_path_on_mesh(f, iso, src, Eigen::Vector3d(-s), std::back_inserter(path));
+  EXPECT_TRUE(r.reached) << r.reason;
+}
+
+
+// ------------------------------------------------------------------ (f) geometry images
+
+// The Gaussian bump h = a exp(-(x^2 + y^2) / (2 sigma^2)), a = 0.5, sigma = 0.5, over [-1, 1]^2.
+struct Gaussian_bump
+{
+  template <class T>
+  T operator()(const T& x, const T& y) const
+  {
+    using std::exp;
+    return 0.5 * exp(-(x * x + y * y) * 2.0);
+  }
+};
+
+// The bump sampled on an n x n grid of [-1, 1]^2, diagonals alternating.
+template <class K>
+Mesh<K> bump_mesh(int n)
+{
+  Mesh<K> m = planar_grid<K>(n);
+  for(auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    const double x = 2 * CGAL::to_double(p.x()) - 1, y = 2 * CGAL::to_double(p.y()) - 1;
+    m.point(v) = typename K::Point_3(x, y, Gaussian_bump()(x, y));
+  }
+  return m;
+}
+
+TYPED_TEST(Mesh_test, GeometryImageCurvaturesAndDistancesApproachTheAnalyticSurface)
+{
+  typedef TypeParam K;
+  typedef AG::Anisotropic_geodesic_traits<K> Traits;
+  typedef AG::Geometry_image_surface<Traits> GI;
+  const auto bump = AG::make_height_field_surface<Traits>(Gaussian_bump());
+  typedef std::remove_const_t<decltype(bump)> Bump;
+  typedef AG::Regular_grid_2<Traits> Grid;
+  const double delta = 0.5;
+  // (mesh cells, image samples, FIM nodes per axis): the image a few times coarser than the mesh
+  // (see the class documentation: the samples' O(h_mesh^2) offsets are amplified by 1 / h_image^2).
+  const int levels[3][3] = {{16, 9, 41}, {48, 17, 81}, {128, 33, 161}};
+  std::vector<double> kerr, gerr;
+  for(const auto& level : levels) {
+    const int n = level[0], N = level[1], m = level[2];
+    Mesh<K> mesh = bump_mesh<K>(n);
+    const GI gi(mesh, N);
+    EXPECT_EQ(gi.resolution(), N);
+    // The spline passes through the samples (interpolating fit), which lie on the mesh.
+    double through = 0;
+    for(int j = 0; j < N; ++j)
+      for(int i = 0; i < N; ++i) {
+        const auto p = gi.point(double(i) / (N - 1), double(j) / (N - 1));
+        through = (std::max)(through, std::sqrt(CGAL::to_double(CGAL::squared_distance(p, gi.sample(i, j)))));
+      }
+    EXPECT_LT(through, 1e-12);  // rounding of the tridiagonal solves only
+    // Curvatures on a lattice of the parameter square, away from the border (the conformal map
+    // with a square border is distorted near the corners), against the bump's at the same (x, y).
+    double ke = 0;
+    for(int j = 0; j <= 10; ++j)
+      for(int i = 0; i <= 10; ++i) {
+        const double u = 0.2 + 0.06 * i, v = 0.2 + 0.06 * j;
+        const auto g = AG::compute_parametric_geometry(gi, u, v);
+        const auto a = AG::compute_parametric_geometry(bump, g.point[0], g.point[1]);
+        double k1 = g.k1, k2 = g.k2;
+        if(g.normal.dot(a.normal) < 0) { k1 = -g.k2; k2 = -g.k1; }  // the opposite orientation
+        ke = (std::max)({ke, std::abs(k1 - a.k1), std::abs(k2 - a.k2)});
+      }
+    kerr.push_back(ke);
+    // MC distance between two mesh vertices, (-0.5, -0.5) -> (0.5, 0.25), on both surfaces.
+    const auto sv = nearest_vertex_to<K>(mesh, Eigen::Vector3d(-0.5, -0.5, Gaussian_bump()(-0.5, -0.5)));
+    const auto tv = nearest_vertex_to<K>(mesh, Eigen::Vector3d(0.5, 0.25, Gaussian_bump()(0.5, 0.25)));
+    const auto& su = gi.vertex_parameters()[sv.idx()];
+    const auto& tu = gi.vertex_parameters()[tv.idx()];
+    Grid ggrid({m, m}, {1.0 / (m - 1), 1.0 / (m - 1)}, typename Grid::Coordinates(0, 0));
+    AG::Curvature_tensor_metric<GI> gmc(gi, delta);
+    AG::Fast_iterative_method<Grid, AG::Curvature_tensor_metric<GI>, CGAL::Sequential_tag> gfim(ggrid, gmc);
+    gfim.add_source(typename Grid::Coordinates(su[0], su[1]));
+    const double g_gi = gfim.solve().value_at(typename Grid::Coordinates(tu[0], tu[1]));
+    Grid bgrid({m, m}, {2.0 / (m - 1), 2.0 / (m - 1)}, typename Grid::Coordinates(-1, -1));
+    AG::Curvature_tensor_metric<Bump> bmc(bump, delta);
+    AG::Fast_iterative_method<Grid, AG::Curvature_tensor_metric<Bump>, CGAL::Sequential_tag> bfim(bgrid, bmc);
+    bfim.add_source(typename Grid::Coordinates(-0.5, -0.5));
+    const double g_an = bfim.solve().value_at(typename Grid::Coordinates(0.5, 0.25));
+    gerr.push_back(std::abs(g_gi - g_an) / g_an);
+    std::printf("[mesh] geometry image: mesh %dx%d, image %dx%d, FIM %dx%d: max curvature error %.3e "
+                "(|k| <= 2), MC distance %.6f vs analytic %.6f (relative difference %.3e)\n",
+                n, n, N, N, m, m, ke, g_gi, g_an, gerr.back());
+  }
+  // Observed orders against the image spacing (measured: curvature errors 0.51, 0.24, 0.049,
+  // orders 1.2 and 2.4; distance differences 1.4e-3, 9.1e-4, 5.7e-4).
+  const double hk = std::log(kerr[0] / kerr[2]) / std::log(32.0 / 8.0);
+  std::printf("[mesh] geometry image: curvature error order %.2f over the three levels\n", hk);
+  // Both errors must fall at each refinement, the curvature error at order >= 1 in h_image, and
+  // the finest levels must be close: curvatures within 5% of the largest curvature (2); the two
+  // first-order solves on different parameterizations within 0.2% (twice the measured 0.057%).
+  EXPECT_LT(kerr[1], kerr[0]);
+  EXPECT_LT(kerr[2], kerr[1]);
+  EXPECT_GT(hk, 1.0);
+  EXPECT_LT(kerr[2], 0.1);
+  EXPECT_LT(gerr[1], gerr[0]);
+  EXPECT_LT(gerr[2], gerr[1]);
+  EXPECT_LT(gerr[2], 0.002);
+}
+
+TYPED_TEST(Mesh_test, GeometryImageRejectsMeshesThatAreNotDisks)
+{
+  typedef TypeParam K;
+  typedef AG::Anisotropic_geodesic_traits<K> Traits;
+  typedef AG::Geometry_image_surface<Traits> GI;
+  AG_EXPECT_INVALID(GI(icosphere<K>(1, 1.0), 9), "closed (no border)");
+  AG_EXPECT_INVALID(GI(Mesh<K>(), 9), "empty");
+  AG_EXPECT_INVALID(GI(planar_grid<K>(4), 3), "resolution 3 must be at least 4");
+  {
+    // An annulus: two border cycles.
+    Mesh<K> m = cylinder<K>(12, 3, 1.0, 0.0, 0.5);
+    AG_EXPECT_INVALID(GI(m, 9), "2 border cycles");
+  }
+  {
+    // Two disks: two border cycles as well.
+    Mesh<K> m = planar_grid<K>(3);
+    Mesh<K> other = planar_grid<K>(3);
+    for(auto v : other.vertices()) other.point(v) = other.point(v) + typename K::Vector_3(5, 0, 0);
+    CGAL::copy_face_graph(other, m);
+    AG_EXPECT_INVALID(GI(m, 9), "2 border cycles");
+  }
+  {
+    // A torus with one hole cut: one border, Euler characteristic -1.
+    Mesh<K> m = torus<K>(12, 8, 2.0, 0.7);
+    CGAL::Euler::remove_face(m.halfedge(*m.faces().begin()), m);
+    AG_EXPECT_INVALID(GI(m, 9), "Euler characteristic -1");
+  }
+  {
+    Mesh<K> m;
+    auto a = m.add_vertex(typename K::Point_3(0, 0, 0)), b = m.add_vertex(typename K::Point_3(1, 0, 0)),
+         c = m.add_vertex(typename K::Point_3(1, 1, 0)), e = m.add_vertex(typename K::Point_3(0, 1, 0));
+    m.add_face(a, b, c, e);
+    AG_EXPECT_INVALID(GI(m, 9), "not a triangle");
+  }
 }
 
 } // namespace

@@ -82,6 +82,14 @@ public:
   */
   FimLocalUpdate(const Discretization& d, const TensorField& m, const Stencil& s = default_stencil());
 
+  /*!
+  Optional: the same with the solver's concurrency tag (`CGAL::Sequential_tag` or
+  `CGAL::Parallel_tag`), with which the tensors may be prepared by several threads. The solver
+  uses this constructor when the model has it, and the three-argument one otherwise.
+  */
+  template <class ConcurrencyTag>
+  FimLocalUpdate(const Discretization& d, const TensorField& m, const Stencil& s, ConcurrencyTag tag);
+
   /// @}
 
   /// \name Operations

@@ -26,6 +26,10 @@ struct Invocation
 int run_distance(const Invocation& in);
 int run_path(const Invocation& in);
 int run_curvature(const Invocation& in);
+/// `segment`: multi-level local shape clusters with their signatures on a parametric surface.
+int run_segment(const Invocation& in);
+/// `match`: the clusters of one segmented shape against those of others, by signature.
+int run_match(const Invocation& in);
 /// `demo`: a gallery of built-in cases, with an index.html.
 int run_demo(const Invocation& in);
 

@@ -11,9 +11,11 @@
 #include "cli_error.h"
 #include "commands.h"
 #include "implicit_command.h"
+#include "mesh_command.h"
 #include "common_options.h"
 #include "output.h"
 #include "plane_problem.h"
+#include "segment_command.h"
 #include "surface_problem.h"
 
 #include <chrono>
@@ -26,15 +28,6 @@ namespace ag_cli {
 
 namespace {
 
-struct Demo_case
-{
-  std::string name;
-  /// Cases of one group are shown side by side.
-  std::string group;
-  std::function<Json(const Output_target&)> run;
-  /// One line under the picture, from the case's summary.
-  std::function<std::string(const Json&)> caption;
-};
 
 const double pi = 3.14159265358979323846;
 
@@ -203,7 +196,11 @@ std::vector<Demo_case> demo_cases(const Solver_settings& common)
   helix.compare.clear();
   cases.push_back(surface_demo("cylinder_helix", "Paths: over the pole of the staggered sphere grid, helices on the cylinder", helix, common));
   // Implicit surfaces and volume images (issue 4); cases whose data is missing are skipped.
-  for(const Implicit_demo_case& c : implicit_demo_cases(common)) cases.push_back({c.name, c.group, c.run, c.caption});
+  for(Demo_case& c : implicit_demo_cases(common)) cases.push_back(std::move(c));
+  // Triangle meshes (issue 6): CGAL's cactus and the bunny, skipped if the data is missing.
+  for(Demo_case& c : mesh_demo_cases(common)) cases.push_back(std::move(c));
+  // Shape clusters, signatures and matching (issue 5).
+  for(Demo_case& c : segment_demo_cases(common)) cases.push_back(std::move(c));
   return cases;
 }
 
@@ -292,7 +289,8 @@ int run_demo(const Invocation& in)
     out.title = c.name;
     const Json s = c.run(out);
     Demo_result r{c.name, c.group, c.caption(s), s["picture"].is_null() ? "" : s["picture"]["file"].get<std::string>()};
-    std::cout << "demo: " << c.name << " (" << s["solver"]["seconds"].get<double>() << " s): " << r.caption << "\n";
+    const double seconds = s.contains("solver") ? s["solver"]["seconds"].get<double>() : 0.0;
+    std::cout << "demo: " << c.name << " (" << seconds << " s): " << r.caption << "\n";
     results.push_back(r);
   }
   write_text(join_path(dir, "index.html"), index_html(results));

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "implicit_command.h"
 #include "implicit_problem.h"
+#include "mesh_command.h"
 #include "common_options.h"
 #include "output.h"
 #include "parse_arguments.h"
@@ -53,12 +54,14 @@ po::options_description distance_options()
                                                  "(delta = value / diagonal)")
     ("compare", po::value<std::vector<std::string>>(), "surface: also solve with this metric and draw all of them "
                                                        "side by side in compare.png; repeatable")
-    ("seed", po::value<std::vector<std::string>>(), "a seed x,y (3D: x,y,z); repeatable, seed i gets label i")
-    ("probe", po::value<std::vector<std::string>>(), "report the distance at x,y (3D: x,y,z); repeatable");
+    ("seed", po::value<std::vector<std::string>>(), "a seed x,y (3D: x,y,z; mesh: v:I or x,y,z); repeatable, "
+                                                    "seed i gets label i")
+    ("probe", po::value<std::vector<std::string>>(), "report the distance at x,y (3D: x,y,z; mesh: v:I or x,y,z); "
+                                                     "repeatable");
   po::options_description output("Output");
   output.add_options()("out", po::value<std::string>(), "output directory (created if needed)");
   po::options_description all;
-  all.add(domain).add(solver_options()).add(output);
+  all.add(domain).add(mesh_options()).add(solver_options()).add(output);
   return all;
 }
 
@@ -73,12 +76,14 @@ void print_help(std::ostream& os)
         "distance_slice.png, the z slice through the first seed).\n\n"
      << distance_options() << "\nsurfaces (--surface NAME[:values], values positional or key=value):\n"
      << surface_help() << "\nimplicit surfaces and volumes (--implicit NAME[:values] or --volume FILE --iso V):\n"
-     << implicit_help() << "\n"
+     << implicit_help() << "\ntriangle meshes (--mesh FILE):\n" << mesh_help() << "\n"
      << "example:\n"
         "  anisotropic_geodesic distance --plane --metric constant:m11=1,m12=0.5,m22=2 --grid 101x101 \\\n"
         "      --seed 0,0 --probe 0.5,0.25 --out out_plane\n"
         "  anisotropic_geodesic distance --surface torus:2,1 --metric curvature --delta 0.1 --grid 256x128 \\\n"
-        "      --seed 0,0 --probe 1.0,0 --out out_torus\n";
+        "      --seed 0,0 --probe 1.0,0 --out out_torus\n"
+        "  anisotropic_geodesic distance --mesh data/cache/meshes/cactus.off --metric curvature --seed v:0 \\\n"
+        "      --probe 0.1,0.2,0 --out out_cactus\n";
 }
 
 Plane_problem read_plane_problem(const po::variables_map& vm)
@@ -118,6 +123,11 @@ int run_distance(const Invocation& in)
     print_help(std::cout);
     return 0;
   }
+  if(has_mesh_domain(vm)) {
+    if(vm["plane"].as<bool>() || vm.count("surface") || has_implicit_domain(vm))
+      throw Usage_error("--mesh excludes --plane, --surface, --implicit and --volume: give one domain");
+    return run_mesh_subcommand(vm, in, "distance");
+  }
   if(has_implicit_domain(vm)) {
     if(vm["plane"].as<bool>() || vm.count("surface"))
       throw Usage_error("--implicit / --volume exclude --plane and --surface: give one domain");
@@ -128,7 +138,7 @@ int run_distance(const Invocation& in)
     return run_surface_subcommand(vm, in, "distance");
   }
   if(!vm["plane"].as<bool>())
-    throw Usage_error("missing domain: give --plane or --surface NAME");
+    throw Usage_error("missing domain: give --plane, --surface NAME, --implicit NAME, --volume FILE or --mesh FILE");
   const Plane_problem p = read_plane_problem(vm);
   Output_target out;
   out.directory = required_option(vm, "out", "give the output directory, for instance --out result");

@@ -102,27 +102,6 @@ void print_result(const Json& s, const std::string& dir)
 
 // ---------------------------------------------------------------- demo
 
-bool file_exists(const std::string& path) { return std::ifstream(path).good(); }
-
-// The data cache: $AG_DATA_CACHE, data/cache below the working directory (scripts/run_demo.sh
-// runs from the repository), or data/cache two levels above the executable (build/bin/).
-std::string find_data(const std::string& relative)
-{
-  std::vector<std::string> roots;
-  if(const char* env = std::getenv("AG_DATA_CACHE")) roots.push_back(env);
-  roots.push_back("data/cache");
-  char exe[4096];
-  const ssize_t n = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
-  if(n > 0) {
-    std::string e(exe, std::size_t(n));
-    for(int up = 0; up < 3 && e.find('/') != std::string::npos; ++up) e = e.substr(0, e.rfind('/'));
-    roots.push_back(e + "/data/cache");
-  }
-  for(const std::string& r : roots)
-    if(file_exists(r + "/" + relative)) return r + "/" + relative;
-  return "";
-}
-
 std::string format(double v)
 {
   std::ostringstream s;
@@ -145,7 +124,7 @@ std::string implicit_caption(const Json& s)
   return c;
 }
 
-Implicit_demo_case demo(const std::string& name, const std::string& group, Implicit_problem p,
+Demo_case demo(const std::string& name, const std::string& group, Implicit_problem p,
                         const Solver_settings& common)
 {
   p.solver.threads = common.threads;
@@ -171,9 +150,9 @@ int run_implicit_subcommand(const po::variables_map& vm, const Invocation& in, c
   return 0;
 }
 
-std::vector<Implicit_demo_case> implicit_demo_cases(const Solver_settings& common)
+std::vector<Demo_case> implicit_demo_cases(const Solver_settings& common)
 {
-  std::vector<Implicit_demo_case> cases;
+  std::vector<Demo_case> cases;
   const std::string group = "Implicit surfaces and volume images on a narrow band: isotropic vs curvature (MV) "
                             "metrics, paths (paper Fig. 10, 11)";
   const Implicit_metric_spec iso = parse_implicit_metric("isotropic", std::string("0.1"));

@@ -10,6 +10,7 @@
 #define AG_CLI_IMPLICIT_COMMAND_H
 
 #include "commands.h"
+#include "demo_case.h"
 #include "common_options.h"
 #include "output.h"
 
@@ -25,14 +26,6 @@ bool has_implicit_domain(const po::variables_map& vm);
 /// Runs `distance` or `path` (`subcommand`) on `--implicit` / `--volume`, already parsed into `vm`.
 int run_implicit_subcommand(const po::variables_map& vm, const Invocation& in, const std::string& subcommand);
 
-/// A demo case (the fields of demo_command.cpp's Demo_case).
-struct Implicit_demo_case
-{
-  std::string name;
-  std::string group;
-  std::function<Json(const Output_target&)> run;
-  std::function<std::string(const Json&)> caption;
-};
 
 /*!
 The demo cases of implicit surfaces and volumes: `implicit_torus` (MV vs isotropic, paths),
@@ -40,7 +33,7 @@ The demo cases of implicit surfaces and volumes: `implicit_torus` (MV vs isotrop
 A case whose data file is missing prints that `scripts/fetch_data.sh` must be run and is left out.
 `common` carries the demo's --threads and --verbose.
 */
-std::vector<Implicit_demo_case> implicit_demo_cases(const Solver_settings& common);
+std::vector<Demo_case> implicit_demo_cases(const Solver_settings& common);
 
 } // namespace ag_cli
 

@@ -16,6 +16,7 @@
 
 #include "cli_error.h"
 #include "parse_arguments.h"
+#include "solver_output.h"
 #include "surface_model.h"
 #include "surface_picture.h"
 
@@ -55,11 +56,6 @@ typedef AG::Regular_grid_3<Traits> Grid;
 typedef Grid::Coordinates P3;
 typedef AG::Distance_field<Grid> Field;
 
-double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 std::string point_text(const std::array<double, 3>& p)
 {
   std::ostringstream s;
@@ -68,8 +64,6 @@ std::string point_text(const std::array<double, 3>& p)
 }
 
 Json vec3_json(const P3& v) { return Json::array({v[0], v[1], v[2]}); }
-
-Json null_if_not_finite(double v) { return std::isfinite(v) ? Json(v) : Json(); }
 
 // Peak resident memory of the process (Linux VmHWM), in MB; 0 if unknown.
 double peak_memory_mb()
@@ -166,27 +160,6 @@ struct Solved
   double path_seconds = 0;
 };
 
-AG::Fim_options<double> make_options(const Solver_settings& s)
-{
-  AG::Fim_options<double> o;
-  if(s.tolerance) o.tolerance = *s.tolerance;
-  if(s.stop_distance) o.stop_distance = *s.stop_distance;
-  if(s.initialization_radius) o.initialization_radius = *s.initialization_radius;
-  o.number_of_threads = s.threads;
-  if(s.verbose) {
-    auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
-    o.progress = [last](const AG::Fim_progress& pr) {
-      if(seconds_since(*last) >= 0.5) {
-        *last = std::chrono::steady_clock::now();
-        std::cerr << "anisotropic_geodesic: iteration " << pr.iterations << ", " << pr.active_blocks
-                  << " active blocks, " << pr.node_updates << " node updates\n";
-      }
-      return true;
-    };
-  }
-  return o;
-}
-
 template <class Oracle, class Metric>
 Solved solve_with(const Oracle& o, const Grid& band, const Metric& metric, const std::vector<P3>& sources,
                   const std::vector<P3>& targets, const Solver_settings& settings, Json info)
@@ -240,21 +213,6 @@ Solved solve(const Oracle& o, const Grid& band, const Implicit_metric_spec& m, c
   info["exponent"] = m.exponent;
   info["normal_factor"] = mv.normal_factor();
   return solve_with(o, band, mv, sources, targets, settings, info);
-}
-
-Json solver_json(const AG::Fim_statistics& st, const std::string& stencil, const AG::Fim_options<double>& o)
-{
-  return {{"method", "fast_iterative_method"},
-          {"stencil", stencil},
-          {"threads", st.threads},
-          {"iterations", st.iterations},
-          {"node_updates", st.node_updates},
-          {"seconds", st.seconds},
-          {"converged", st.converged},
-          {"reached_nodes", st.reached_nodes},
-          {"nodes", st.nodes},
-          {"tolerance", o.tolerance},
-          {"stop_distance", null_if_not_finite(o.stop_distance)}};
 }
 
 Json path_json(const Traced_path& tp, bool with_points)
@@ -342,9 +300,8 @@ Json run_on(const Oracle& o, const Implicit_problem& p, const Output_target& out
   const auto tb = std::chrono::steady_clock::now();
   AG::Implicit_band_options<double> bo;
   bo.half_width = p.band;
-  // The brick culling bounds F by a Taylor expansion from the brick's centre; a noisy image breaks
-  // that bound and culls bricks that hold band nodes (holes in the band, measured on the brain):
-  // volumes evaluate every node (one spline evaluation each, a fraction of the solve).
+  // Volume oracles bound f and |grad f| exactly over a brick (`bounds_on_box()`), so culling
+  // keeps every band node; `cull = false` evaluates every node (for comparisons).
   if(!cull) bo.lipschitz = std::numeric_limits<double>::infinity();
   AG::Implicit_band_statistics bs;
   const Grid band = AG::make_implicit_band(o, p.grid, bo, &bs);
@@ -571,7 +528,7 @@ Json run_implicit_problem(const Implicit_problem& p, const Output_target& out, c
                    {"reconstruction", "cubic B-spline, interpolating prefilter"},
                    {"smoothing_sigma", p.smoothing},
                    {"bounding_box", box_json(o.bounding_box())}};
-    return run_on(o, p, out, subcommand, domain, reconstruction, false);
+    return run_on(o, p, out, subcommand, domain, reconstruction);
   }
   const std::string& spec = p.implicit_spec;
   const std::string name = spec.substr(0, spec.find(':'));

@@ -7,11 +7,15 @@
 
 #include "cli_error.h"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 namespace ag_cli {
 
@@ -64,6 +68,23 @@ double nice_step(double max, int count)
   for(double m : {2.0, 2.5, 5.0, 10.0})
     if(std::abs(std::log(m * p / raw)) < std::abs(std::log(best / raw))) best = m * p;
   return best;
+}
+
+std::string find_data(const std::string& relative)
+{
+  std::vector<std::string> roots;
+  if(const char* env = std::getenv("AG_DATA_CACHE")) roots.push_back(env);
+  roots.push_back("data/cache");
+  char exe[4096];
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
+  if(n > 0) {
+    std::string e(exe, std::size_t(n));
+    for(int up = 0; up < 3 && e.find('/') != std::string::npos; ++up) e = e.substr(0, e.rfind('/'));
+    roots.push_back(e + "/data/cache");
+  }
+  for(const std::string& r : roots)
+    if(std::ifstream(r + "/" + relative).good()) return r + "/" + relative;
+  return "";
 }
 
 } // namespace ag_cli

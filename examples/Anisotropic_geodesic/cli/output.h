@@ -29,6 +29,11 @@ void prepare_output_directory(const std::string& directory, const std::string& o
 /// `directory/name`.
 std::string join_path(const std::string& directory, const std::string& name);
 
+/// The path of `relative` in the data cache of scripts/fetch_data.sh, or "" if absent: looked up
+/// in $AG_DATA_CACHE, in data/cache below the working directory (scripts/run_demo.sh runs from
+/// the repository), and in data/cache two levels above the executable (build/bin/).
+std::string find_data(const std::string& relative);
+
 /// Writes `j` pretty-printed to `path`; throws std::runtime_error naming the file on failure.
 void write_json(const std::string& path, const Json& j);
 

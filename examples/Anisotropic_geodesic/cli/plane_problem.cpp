@@ -11,6 +11,7 @@
 
 #include "cli_error.h"
 #include "output.h"
+#include "solver_output.h"
 
 #include <CGAL/Simple_cartesian.h>
 
@@ -50,11 +51,6 @@ struct Types
   typedef typename Grid::Coordinates Point;
   typedef Eigen::Matrix<double, D, D> Tensor;
 };
-
-double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::string point_text(const std::vector<double>& p)
 {
@@ -122,28 +118,6 @@ typename Types<D>::Solver::Stencil make_stencil(const std::string& name)
   }
 }
 
-AG::Fim_options<double> make_options(const Solver_settings& s)
-{
-  AG::Fim_options<double> o;
-  if(s.tolerance) o.tolerance = *s.tolerance;
-  if(s.stop_distance) o.stop_distance = *s.stop_distance;
-  if(s.initialization_radius) o.initialization_radius = *s.initialization_radius;
-  o.number_of_threads = s.threads;
-  if(s.verbose) {
-    // At most a few lines a second: long runs show they progress without flooding stderr.
-    auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
-    o.progress = [last](const AG::Fim_progress& pr) {
-      if(seconds_since(*last) >= 0.5) {
-        *last = std::chrono::steady_clock::now();
-        std::cerr << "anisotropic_geodesic: iteration " << pr.iterations << ", " << pr.active_blocks
-                  << " active blocks, " << pr.node_updates << " node updates\n";
-      }
-      return true;
-    };
-  }
-  return o;
-}
-
 // The closed form of a constant metric: the minimum over the seeds, and on periodic axes over
 // their images (the flat torus' distance), of sqrt(d^T M^-1 d).
 template <int D>
@@ -183,8 +157,6 @@ struct Closed_form
   }
 };
 
-Json null_if_not_finite(double v) { return std::isfinite(v) ? Json(v) : Json(); }
-
 template <int D>
 Json grid_json(const typename Types<D>::Grid& g)
 {
@@ -212,41 +184,10 @@ Json metric_json(const Plane_problem& p)
           {"anisotropy_ratio", ratio}};
 }
 
-Json solver_json(const AG::Fim_statistics& st, const std::string& stencil, const AG::Fim_options<double>& o)
-{
-  return {{"method", "fast_iterative_method"},
-          {"stencil", stencil},
-          {"threads", st.threads},
-          {"iterations", st.iterations},
-          {"node_updates", st.node_updates},
-          {"block_visits", st.block_visits},
-          {"seconds", st.seconds},
-          {"converged", st.converged},
-          {"reached_nodes", st.reached_nodes},
-          {"nodes", st.nodes},
-          {"label_slots", st.label_slots},
-          {"tolerance", o.tolerance},
-          {"stop_distance", null_if_not_finite(o.stop_distance)},
-          {"initialization_radius", o.initialization_radius}};
-}
-
-template <int D>
-typename Types<D>::Grid::Node_index nearest_node(const typename Types<D>::Grid& g,
-                                                  const typename Types<D>::Point& x)
-{
-  typename Types<D>::Grid::Grid_index idx;
-  for(int a = 0; a < D; ++a) {
-    int i = int(std::lround((x[a] - g.origin()[a]) / g.spacing()[a]));
-    const int n = g.sizes()[a];
-    idx[a] = g.is_periodic(a) ? ((i % n) + n) % n : std::clamp(i, 0, n - 1);
-  }
-  return g.node(idx);
-}
-
 template <int D>
 int label_at(const typename Types<D>::Field& f, const typename Types<D>::Point& x)
 {
-  const auto n = nearest_node<D>(f.discretization(), x);
+  const auto n = nearest_node(f.discretization(), x);
   return n == Types<D>::Grid::null_node ? -1 : int(f.label(n));
 }
 

@@ -7,6 +7,7 @@
 
 #include "cli_error.h"
 #include "implicit_command.h"
+#include "mesh_command.h"
 #include "parse_arguments.h"
 #include "surface_model.h"
 #include "surface_problem.h"
@@ -93,7 +94,8 @@ po::options_description path_options()
 {
   po::options_description d("Path");
   d.add_options()
-    ("target", po::value<std::vector<std::string>>(), "a path target u,v; repeatable (one path each)")
+    ("target", po::value<std::vector<std::string>>(), "a path target u,v (implicit: x,y,z; mesh: v:I or x,y,z); "
+                                                      "repeatable (one path each)")
     ("direction", po::value<std::string>(), "characteristic (-M grad g, default) or steepest (-grad g, for comparison)");
   po::options_description all;
   all.add(distance_options()).add(d);
@@ -139,17 +141,26 @@ int run_path(const Invocation& in)
                  "Solves the distance from the seeds, then traces the optimal path from every target back to\n"
                  "the nearest seed along the characteristic du/dtau = -M grad g. Writes what `distance` writes,\n"
                  "plus DIR/path.vtp and the paths in summary.json (points, ag_length, length_3d).\n\n"
-              << path_options() << "\nsurfaces:\n" << surface_help() << "\nexample:\n"
+              << path_options() << "\nsurfaces:\n" << surface_help() << "\ntriangle meshes:\n" << mesh_help()
+              << "\nexample:\n"
               << "  anisotropic_geodesic path --surface cylinder:1.5,2 --metric curvature --seed 0,0.5 \\\n"
-                 "      --target 1.5708,1.5 --out out_helix\n";
+                 "      --target 1.5708,1.5 --out out_helix\n"
+                 "  anisotropic_geodesic path --mesh data/cache/meshes/cactus.off --subdivide 2 --seed v:0 \\\n"
+                 "      --target -0.2,-0.6,0 --compare isotropic --up y --out out_cactus\n";
     return 0;
+  }
+  if(has_mesh_domain(vm)) {
+    if(vm.count("surface") || has_implicit_domain(vm))
+      throw Usage_error("--mesh excludes --surface, --implicit and --volume: give one domain");
+    return run_mesh_subcommand(vm, in, "path");
   }
   if(has_implicit_domain(vm)) {
     if(vm.count("surface")) throw Usage_error("--implicit / --volume exclude --surface: give one domain");
     return run_implicit_subcommand(vm, in, "path");
   }
   if(!vm.count("surface"))
-    throw Usage_error("missing --surface: paths are traced on a parametric surface (--surface NAME)");
+    throw Usage_error("missing domain: paths are traced on a surface (--surface NAME, --implicit NAME, "
+                      "--volume FILE or --mesh FILE)");
   return run_surface_subcommand(vm, in, "path");
 }
 

@@ -7,7 +7,9 @@
 
 #include "cli_error.h"
 #include "parse_arguments.h"
+#include "solver_output.h"
 #include "surface_picture.h"
+#include "surface_support.h"
 
 #include <CGAL/Anisotropic_geodesic/Discretization/Grid_stencil.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Parameter_grid.h>
@@ -36,17 +38,12 @@ namespace AG = CGAL::Anisotropic_geodesic;
 
 namespace {
 
-typedef AG::Regular_grid_2<Surface_traits> Grid;
+typedef Surface_grid Grid;
 typedef Grid::Coordinates UV;
-typedef AG::Distance_field<Grid> Field;
+typedef Surface_field Field;
 typedef AG::Isotropic_surface_metric<Any_surface> Iso_metric;
 typedef AG::Curvature_tensor_metric<Any_surface> MC_metric;
 typedef AG::Difference_curvature_tensor_metric<Any_surface, Grid> MDC_metric;
-
-double seconds_since(std::chrono::steady_clock::time_point t0)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::string uv_text(const std::array<double, 2>& p)
 {
@@ -54,8 +51,6 @@ std::string uv_text(const std::array<double, 2>& p)
   s << p[0] << "," << p[1];
   return s.str();
 }
-
-Json vec3_json(const Eigen::Vector3d& v) { return Json::array({v[0], v[1], v[2]}); }
 
 template <class M>
 Json matrix_json(const M& m)
@@ -67,66 +62,6 @@ Json matrix_json(const M& m)
     rows.push_back(row);
   }
   return rows;
-}
-
-Eigen::Vector3d point_of(const Any_surface& s, double u, double v) { return s.jet(u, v).S; }
-
-Json at_json(const Any_surface& s, const std::array<double, 2>& uv)
-{
-  return {{"at", {uv[0], uv[1]}}, {"point", vec3_json(point_of(s, uv[0], uv[1]))}};
-}
-
-Json null_if_not_finite(double v) { return std::isfinite(v) ? Json(v) : Json(); }
-
-double bounding_box_diagonal(const Any_surface& s, const Grid& g)
-{
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for(std::size_t n = 0; n < g.number_of_slots(); ++n) {
-    const auto node = Grid::Node_index(n);
-    if(!g.is_node(node)) continue;
-    const UV x = g.coordinates(node);
-    const Eigen::Vector3d p = point_of(s, x[0], x[1]);
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  return (hi - lo).norm();
-}
-
-double effective_delta(const Surface_metric_spec& m, double diagonal)
-{
-  return m.delta_relative ? *m.delta_relative / diagonal : m.delta;
-}
-
-Json metric_json(const Surface_metric_spec& m, double delta, double diagonal)
-{
-  Json j = {{"type", m.type}, {"spec", m.text}};
-  if(m.type == "isotropic") {
-    j["tensor"] = "G^-1 (surface geodesic distance)";
-    return j;
-  }
-  j["delta"] = delta;
-  j["delta_given"] = m.delta_relative ? Json{{"relative", *m.delta_relative}, {"bounding_box_diagonal", diagonal}}
-                                      : Json{{"absolute", m.delta}};
-  j["exponent"] = m.exponent;
-  if(m.type == "curvature") {
-    j["tensor"] = "M_uv = alpha G^-1 + beta G^-1 B G^-1 (MC, s = 1/(delta + |k|)^p)";
-  } else {
-    j["tensor"] = "MDC3 = sum w_i w_i^T / (delta_DC + g_i) of C = T^T T, transported differences";
-    j["delta_dc"] = m.delta_dc;
-    j["mode"] = m.mode;
-  }
-  return j;
-}
-
-Grid::Node_index nearest_node(const Grid& g, const UV& x)
-{
-  Grid::Grid_index idx;
-  for(int a = 0; a < 2; ++a) {
-    const int n = g.sizes()[a];
-    const int i = int(std::lround((x[a] - g.origin()[a]) / g.spacing()[a]));
-    idx[a] = g.is_periodic(a) ? ((i % n) + n) % n : std::clamp(i, 0, n - 1);
-  }
-  return g.node(idx);
 }
 
 struct Traced_path
@@ -146,27 +81,6 @@ struct Solved
   std::string stencil;
   AG::Fim_options<double> options;
 };
-
-AG::Fim_options<double> make_options(const Solver_settings& s)
-{
-  AG::Fim_options<double> o;
-  if(s.tolerance) o.tolerance = *s.tolerance;
-  if(s.stop_distance) o.stop_distance = *s.stop_distance;
-  if(s.initialization_radius) o.initialization_radius = *s.initialization_radius;
-  o.number_of_threads = s.threads;
-  if(s.verbose) {
-    auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
-    o.progress = [last](const AG::Fim_progress& pr) {
-      if(seconds_since(*last) >= 0.5) {
-        *last = std::chrono::steady_clock::now();
-        std::cerr << "anisotropic_geodesic: iteration " << pr.iterations << ", " << pr.active_blocks
-                  << " active blocks, " << pr.node_updates << " node updates\n";
-      }
-      return true;
-    };
-  }
-  return o;
-}
 
 template <class Metric>
 Solved solve_with(const Surface_problem& p, const Grid& grid, const Metric& metric, Json metric_info)
@@ -218,31 +132,6 @@ Solved solve(const Surface_problem& p, const Grid& grid, const Surface_metric_sp
   return solve_with(p, grid, MDC_metric(p.surface, grid, delta, m.delta_dc, mode, m.exponent), info);
 }
 
-Json grid_json(const Grid& g)
-{
-  return {{"sizes", {g.sizes()[0], g.sizes()[1]}},
-          {"spacing", {g.spacing()[0], g.spacing()[1]}},
-          {"origin", {g.origin()[0], g.origin()[1]}},
-          {"periodic", {g.is_periodic(0), g.is_periodic(1)}},
-          {"poles", g.has_poles() ? Json{{"polar_axis", g.pole_axis()}, {"staggered", true}} : Json()},
-          {"nodes", g.number_of_nodes()}};
-}
-
-Json solver_json(const AG::Fim_statistics& st, const std::string& stencil, const AG::Fim_options<double>& o)
-{
-  return {{"method", "fast_iterative_method"},
-          {"stencil", stencil},
-          {"threads", st.threads},
-          {"iterations", st.iterations},
-          {"node_updates", st.node_updates},
-          {"seconds", st.seconds},
-          {"converged", st.converged},
-          {"reached_nodes", st.reached_nodes},
-          {"nodes", st.nodes},
-          {"tolerance", o.tolerance},
-          {"stop_distance", null_if_not_finite(o.stop_distance)}};
-}
-
 Json path_json(const Traced_path& tp, const Any_surface& s)
 {
   Json pts = Json::array(), uv = Json::array();
@@ -259,52 +148,6 @@ Json path_json(const Traced_path& tp, const Any_surface& s)
   j["points"] = pts;
   j["points_uv"] = uv;
   return j;
-}
-
-// The sampled surface: one vertex per grid node (vertex i + nu j is node (i, j)), plus a vertex
-// at each pole of a staggered grid, so that the sphere is closed.
-Surface_panel surface_panel(const Any_surface& s, const Grid& g, const Field* f)
-{
-  const int nu = g.sizes()[0], nv = g.sizes()[1];
-  Surface_panel panel = grid_surface_mesh(nu, nv, g.is_periodic(0), g.is_periodic(1), [&](int i, int j) {
-    const UV x = g.coordinates(Grid::Grid_index{{i, j}});
-    const Eigen::Vector3d p = point_of(s, x[0], x[1]);
-    return Vec3{p[0], p[1], p[2]};
-  });
-  if(f) {
-    panel.value.resize(panel.vertices.size());
-    for(int j = 0; j < nv; ++j)
-      for(int i = 0; i < nu; ++i) panel.value[std::size_t(i + nu * j)] = f->value(g.node(Grid::Grid_index{{i, j}}));
-  }
-  if(g.has_poles()) {
-    const int pa = g.pole_axis(), na = g.sizes()[pa], nb = g.sizes()[1 - pa];
-    for(int end = 0; end < 2; ++end) {
-      const int row = end == 0 ? 0 : na - 1;
-      UV pole_uv;
-      pole_uv[pa] = end == 0 ? s.parameter_min(pa) : s.parameter_max(pa);
-      pole_uv[1 - pa] = s.parameter_min(1 - pa);
-      const Eigen::Vector3d p = point_of(s, pole_uv[0], pole_uv[1]);
-      const int c = int(panel.vertices.size());
-      panel.vertices.push_back(Vec3{p[0], p[1], p[2]});
-      double sum = 0;
-      int count = 0;
-      for(int k = 0; k < nb; ++k) {
-        Grid::Grid_index a{}, b{};
-        a[pa] = row; a[1 - pa] = k;
-        b[pa] = row; b[1 - pa] = (k + 1) % nb;
-        const int ia = a[0] + nu * a[1], ib = b[0] + nu * b[1];
-        // Oriented like the grid's triangles, so that the closed surface is a manifold.
-        if((end == 1) != (pa == 1)) panel.triangles.push_back({c, ib, ia});
-        else panel.triangles.push_back({c, ia, ib});
-        if(f && std::isfinite(panel.value[std::size_t(ia)])) {
-          sum += panel.value[std::size_t(ia)];
-          ++count;
-        }
-      }
-      if(f) panel.value.push_back(count ? sum / count : std::numeric_limits<double>::infinity());
-    }
-  }
-  return panel;
 }
 
 void add_marks_and_paths(Surface_panel& panel, const Surface_problem& p, const Solved& s)

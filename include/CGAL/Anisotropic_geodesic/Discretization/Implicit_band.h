@@ -12,6 +12,11 @@
 
 #include <CGAL/number_utils.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -23,10 +28,28 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Anisotropic_geodesic {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// Whether the oracle bounds f and |grad f| over a box (`Bspline_volume_oracle::bounds_on_box()`).
+template <class Oracle, class = void>
+struct Has_bounds_on_box : std::false_type {};
+template <class Oracle>
+struct Has_bounds_on_box<Oracle, std::void_t<decltype(std::declval<const Oracle&>().bounds_on_box(
+                                     std::declval<const typename Oracle::Vector&>(),
+                                     std::declval<const typename Oracle::Vector&>(), std::declval<typename Oracle::FT&>(),
+                                     std::declval<typename Oracle::FT&>(), std::declval<typename Oracle::FT&>()))>>
+  : std::true_type {};
+
+} // namespace internal
+/// \endcond
 
 /*!
 \ingroup PkgAnisotropicGeodesicDomains
@@ -41,15 +64,28 @@ struct Implicit_band_options
   FT half_width = FT(8);
   /*!
   The safety factor `L` of the brick culling. A brick (8 x 8 x 8 nodes, the storage unit of
-  `Regular_grid_3`) is skipped without evaluating its nodes if, at its center `c`, with `rb` the
-  half-diagonal of the brick, `w = h dx` and `|H|` the Frobenius norm of the Hessian,
-  `|F(c)| > L ((w + rb) |grad F(c)| + |H(c)| (rb^2 / 2 + w rb))`.
-  By Taylor's formula every node `x` of the brick then has `|F(x)| > w |grad F(x)|` when the third
-  derivatives of `F` vanish (quadratic `F`: the squared forms of the sphere and the ellipsoid) and
-  `L = 1`; the default 1.5 is a margin for the others (distance forms, tori, images).
+  `Regular_grid_3`) is skipped without evaluating its nodes when it provably holds no band node:
+
+  - If the oracle bounds `f` and `|grad f|` over a box (a member
+    `bounds_on_box(lo, hi, fmin, fmax, gmax)`, as `Bspline_volume_oracle` has), the brick is
+    skipped when `dist(c, [fmin, fmax]) > w gmax` over the brick's box, `c` the iso-value and
+    `w = h dx`. This is exact: the culled band equals the unculled one, sharp image edges
+    included, and `L` only switches the culling on (finite) or off.
+  - Otherwise, from one evaluation at the brick's center `c`, with `rb` the half-diagonal of the
+    brick and `|H|` the Frobenius norm of the Hessian, the brick is a candidate for culling if
+    `|F(c)| > L ((w + rb) |grad F(c)| + |H(c)| (rb^2 / 2 + w rb))`. By Taylor's formula every
+    node `x` of the brick then has `|F(x)| > w |grad F(x)|` when the third derivatives of `F`
+    vanish (quadratic `F`: the squared forms of the sphere and the ellipsoid) and `L = 1`; the
+    default 1.5 is a margin for the others (distance forms, tori). As a guard against functions
+    that vary faster than their center jet says, a brick is kept anyway if `F` changes sign
+    between two corners of a brick within `ceil(h / 8)` bricks of it.
+
   `+infinity` disables the culling (every node of the bounding grid is evaluated).
   */
   FT lipschitz = FT(1.5);
+  /// Whether the nodes of the candidate bricks are evaluated on TBB threads (when TBB is linked;
+  /// the oracle is then called from several threads at once). The band is the same either way.
+  bool parallel = true;
 };
 
 /*!
@@ -84,9 +120,10 @@ others, centered in the box (so that every node lies in it). Only the bricks tha
 node are stored, so memory is proportional to the band, not to `N^3`: bricks far from the
 surface are culled from one evaluation (value, gradient, Hessian) at their center
 (`Implicit_band_options::lipschitz`),
-and only the nodes of the remaining bricks are evaluated. Time: `O(N^3 / 512)` evaluations for
-the culling plus one per node of the candidate bricks, and a cheap look-up per node of the
-bounding grid.
+and only the nodes of the remaining bricks are evaluated; an oracle that bounds `f` over a box
+(`Bspline_volume_oracle`) makes the culling exact (see `Implicit_band_options::lipschitz`).
+Time: `O(N^3 / 512)` evaluations (or box bounds) for the culling plus one per node of the
+candidate bricks, and a cheap look-up per node of the bounding grid.
 
 \tparam Oracle a model of `ImplicitSurfaceOracle_3`
 \param oracle the implicit surface
@@ -162,47 +199,143 @@ make_implicit_band(const Oracle& oracle, int N,
   std::size_t evaluations = 0, candidates = 0;
   std::vector<std::uint8_t> candidate(total, 1);
   const bool cull = std::isfinite(lip);
+  auto brick_range = [&](std::size_t b, std::array<int, 3>& i0, std::array<int, 3>& i1) {
+    std::size_t r = b;
+    for(int a = 0; a < 3; ++a) {
+      i0[a] = int(r % std::size_t(nb[a])) * B;
+      r /= std::size_t(nb[a]);
+      i1[a] = (std::min)(i0[a] + B - 1, sizes[a] - 1);
+    }
+  };
+  auto finite = [](const FT& v) { return std::isfinite(CGAL::to_double(v)); };
   if(cull) {
-    const FT rb = FT(std::sqrt(3.0) * 0.5 * (B - 1)) * dx;
-    for(std::size_t b = 0; b < total; ++b) {
-      std::size_t r = b;
-      Vector c;
-      for(int a = 0; a < 3; ++a) {
-        const int i0 = int(r % std::size_t(nb[a])) * B;
-        r /= std::size_t(nb[a]);
-        const int i1 = (std::min)(i0 + B - 1, sizes[a] - 1);
-        c[a] = origin[a] + FT(0.5 * (i0 + i1)) * dx;
+    if constexpr(internal::Has_bounds_on_box<Oracle>::value) {
+      // Exact: bounds of F and |grad F| over the brick's box.
+      for(std::size_t b = 0; b < total; ++b) {
+        std::array<int, 3> i0, i1;
+        brick_range(b, i0, i1);
+        Vector lo, hi;
+        for(int a = 0; a < 3; ++a) {
+          lo[a] = origin[a] + FT(i0[a]) * dx;
+          hi[a] = origin[a] + FT(i1[a]) * dx;
+        }
+        FT fmin, fmax, gmax;
+        oracle.bounds_on_box(lo, hi, fmin, fmax, gmax);
+        const FT gap = iso < fmin ? fmin - iso : (iso > fmax ? iso - fmax : FT(0));
+        const FT bound = width * gmax;
+        candidate[b] = (gap > bound && finite(gap) && finite(bound)) ? 0 : 1;
       }
-      FT f;
-      Vector g;
-      Matrix H;
-      oracle.derivatives(c, f, g, H);
-      ++evaluations;
-      const FT bound = options.lipschitz * ((width + rb) * sqrt(g.squaredNorm()) +
-                                            sqrt(H.squaredNorm()) * (rb * rb / FT(2) + width * rb));
-      const FT e = CGAL::abs(f - iso);
-      // A NaN or an infinity keeps the brick: it is evaluated node by node.
-      candidate[b] = (e > bound && std::isfinite(CGAL::to_double(e)) && std::isfinite(CGAL::to_double(bound))) ? 0 : 1;
+    } else {
+      const FT rb = FT(std::sqrt(3.0) * 0.5 * (B - 1)) * dx;
+      for(std::size_t b = 0; b < total; ++b) {
+        std::array<int, 3> i0, i1;
+        brick_range(b, i0, i1);
+        Vector c;
+        for(int a = 0; a < 3; ++a) c[a] = origin[a] + FT(0.5 * (i0[a] + i1[a])) * dx;
+        FT f;
+        Vector g;
+        Matrix H;
+        oracle.derivatives(c, f, g, H);
+        ++evaluations;
+        const FT bound = options.lipschitz * ((width + rb) * sqrt(g.squaredNorm()) +
+                                              sqrt(H.squaredNorm()) * (rb * rb / FT(2) + width * rb));
+        const FT e = CGAL::abs(f - iso);
+        // A NaN or an infinity keeps the brick: it is evaluated node by node.
+        candidate[b] = (e > bound && finite(e) && finite(bound)) ? 0 : 1;
+      }
+      // Guard: F at the lattice of brick corners (node i0 of each brick, and the last node); a
+      // brick whose corners disagree in sign (or give NaN) holds the surface, and every brick
+      // within `margin` bricks of it may hold band nodes.
+      std::array<int, 3> nl;
+      for(int a = 0; a < 3; ++a) nl[a] = nb[a] + 1;
+      auto lattice = [&](int a, int l) { return (std::min)(l * B, sizes[a] - 1); };
+      std::vector<std::int8_t> sign(std::size_t(nl[0]) * std::size_t(nl[1]) * std::size_t(nl[2]));
+      for(int k = 0; k < nl[2]; ++k)
+        for(int j = 0; j < nl[1]; ++j)
+          for(int i = 0; i < nl[0]; ++i) {
+            const Vector x(origin[0] + FT(lattice(0, i)) * dx, origin[1] + FT(lattice(1, j)) * dx,
+                           origin[2] + FT(lattice(2, k)) * dx);
+            const FT F = oracle.value(x) - iso;
+            ++evaluations;
+            sign[std::size_t(i) + std::size_t(nl[0]) * (std::size_t(j) + std::size_t(nl[1]) * std::size_t(k))] =
+                std::int8_t(!finite(F) ? 0 : (F > FT(0) ? 1 : (F < FT(0) ? -1 : 0)));
+          }
+      const int margin = int(std::ceil(hw / double(B)));
+      for(int bz = 0; bz < nb[2]; ++bz)
+        for(int by = 0; by < nb[1]; ++by)
+          for(int bx = 0; bx < nb[0]; ++bx) {
+            bool pos = false, neg = false, zero = false;
+            for(int c = 0; c < 8; ++c) {
+              const std::int8_t sg = sign[std::size_t(bx + (c & 1)) +
+                                          std::size_t(nl[0]) * (std::size_t(by + ((c >> 1) & 1)) +
+                                                                std::size_t(nl[1]) * std::size_t(bz + (c >> 2)))];
+              pos = pos || sg > 0;
+              neg = neg || sg < 0;
+              zero = zero || sg == 0;
+            }
+            if(!((pos && neg) || zero)) continue;
+            for(int z = (std::max)(0, bz - margin); z <= (std::min)(nb[2] - 1, bz + margin); ++z)
+              for(int y = (std::max)(0, by - margin); y <= (std::min)(nb[1] - 1, by + margin); ++y)
+                for(int x = (std::max)(0, bx - margin); x <= (std::min)(nb[0] - 1, bx + margin); ++x)
+                  candidate[std::size_t(x) + std::size_t(nb[0]) * (std::size_t(y) + std::size_t(nb[1]) * std::size_t(z))] = 1;
+          }
     }
   }
   for(std::size_t b = 0; b < total; ++b)
     candidates += candidate[b];
 
+  // The band rule at every node of the candidate bricks, brick by brick (in parallel: the bricks
+  // are independent), one bit per node; the grid then only looks the bits up.
+  static_assert(Grid::block_side == 8, "make_implicit_band: 8 x 8 x 8 bricks expected");
+  std::vector<std::size_t> listed;
+  std::vector<std::int32_t> position(total, -1);
+  for(std::size_t b = 0; b < total; ++b)
+    if(candidate[b]) {
+      position[b] = std::int32_t(listed.size());
+      listed.push_back(b);
+    }
+  std::vector<std::array<std::uint64_t, 8>> bits(listed.size());
+  auto evaluate_brick = [&](std::size_t i) {
+    std::array<int, 3> i0, i1;
+    brick_range(listed[i], i0, i1);
+    std::array<std::uint64_t, 8>& out = bits[i];
+    out.fill(0);
+    for(int z = i0[2]; z <= i1[2]; ++z)
+      for(int y = i0[1]; y <= i1[1]; ++y)
+        for(int x = i0[0]; x <= i1[0]; ++x) {
+          const Vector p(origin[0] + FT(x) * dx, origin[1] + FT(y) * dx, origin[2] + FT(z) * dx);
+          FT f;
+          Vector g;
+          Matrix H;
+          oracle.derivatives(p, f, g, H);
+          // |F| <= width |grad F|: no division, and false for NaN.
+          if(CGAL::abs(f - iso) <= width * sqrt(g.squaredNorm())) {
+            const int l = (x - i0[0]) | ((y - i0[1]) << 3) | ((z - i0[2]) << 6);
+            out[std::size_t(l >> 6)] |= std::uint64_t(1) << (l & 63);
+          }
+        }
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  if(options.parallel)
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, listed.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+      for(std::size_t i = r.begin(); i != r.end(); ++i) evaluate_brick(i);
+    });
+  else
+#endif
+    for(std::size_t i = 0; i < listed.size(); ++i) evaluate_brick(i);
+  for(std::size_t b : listed) {
+    std::array<int, 3> i0, i1;
+    brick_range(b, i0, i1);
+    evaluations += std::size_t(i1[0] - i0[0] + 1) * std::size_t(i1[1] - i0[1] + 1) * std::size_t(i1[2] - i0[2] + 1);
+  }
+
   auto keep = [&](const Grid_index& idx) -> bool {
     const std::size_t b = std::size_t(idx[0] / B) +
                           std::size_t(nb[0]) * (std::size_t(idx[1] / B) + std::size_t(nb[1]) * std::size_t(idx[2] / B));
-    if(!candidate[b])
+    if(position[b] < 0)
       return false;
-    Vector x;
-    for(int a = 0; a < 3; ++a)
-      x[a] = origin[a] + FT(idx[a]) * dx;
-    FT f;
-    Vector g;
-    Matrix H;
-    oracle.derivatives(x, f, g, H);
-    ++evaluations;
-    // |F| <= width |grad F|: no division, and false for NaN.
-    return CGAL::abs(f - iso) <= width * sqrt(g.squaredNorm());
+    const int l = (idx[0] % B) | ((idx[1] % B) << 3) | ((idx[2] % B) << 6);
+    return (bits[std::size_t(position[b])][std::size_t(l >> 6)] >> (l & 63)) & 1u;
   };
   const std::array<FT, 3> spacing = {dx, dx, dx};
   const std::array<bool, 3> periodic = {false, false, false};

@@ -14,11 +14,21 @@
 #include <CGAL/Anisotropic_geodesic/internal/symmetric_tensor.h>
 
 #include <CGAL/number_utils.h>
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <cmath>
 #include <cstdint>
+#include <exception>
 #include <limits>
+#include <mutex>
 #include <type_traits>
 #include <vector>
 
@@ -40,7 +50,9 @@ struct Is_constant_tensor_field<F, std::enable_if_t<F::is_constant>> : std::true
 At construction the tensor field is evaluated at every node, checked (finite, symmetric
 positive definite; `Invalid_input` names the node and the tensor otherwise) and inverted; the
 dual tensor `N = M^-1` is stored packed per node (once for a constant field, for which the
-inverse Gram matrices of all simplices are also precomputed).
+inverse Gram matrices of all simplices are also precomputed). With `CGAL::Parallel_tag` the
+nodes are prepared by TBB threads, block by block; the result, and the node named by an error,
+are the same as with `CGAL::Sequential_tag`.
 
 The update of node `x` is the minimum, over the stencil's vertices, pairs and (3D) triples
 whose nodes exist and are reached, of the simplex solve of `internal::hopf_lax_simplex`,
@@ -81,11 +93,18 @@ public:
   }
 
   /*!
-  Prepares the update of grid `g` for tensor field `m` with stencil `s`.
-  \throws Invalid_input if a tensor is not finite or not symmetric positive definite, or if the
-  stencil is empty, too large or not symmetric.
+  Prepares the update of grid `g` for tensor field `m` with stencil `s`: evaluates, checks and
+  inverts the tensor at every node, in parallel with `CGAL::Parallel_tag` (then `m` is called
+  from several threads at once). Linear in the number of nodes.
+  \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
+  `CGAL::Parallel_if_available_tag`
+  \throws Invalid_input if a tensor is not finite or not symmetric positive definite (naming the
+  node of smallest index where it is not, whatever the tag), or if the stencil is empty, too
+  large or not symmetric.
   */
-  Hopf_lax_update(const Discretization& g, const TensorField& m, const Stencil& s = default_stencil())
+  template <class ConcurrencyTag = CGAL::Sequential_tag>
+  Hopf_lax_update(const Discretization& g, const TensorField& m, const Stencil& s = default_stencil(),
+                  ConcurrencyTag = ConcurrencyTag())
     : grid_(&g), stencil_(s)
   {
     const int nv = int(stencil_.vertices.size());
@@ -179,6 +198,14 @@ public:
       interior_[l] = in;
     }
 
+    // Gram entries y_i^T N y_j as dot products with the packed N (a few multiplications instead of
+    // a D x D bilinear form); a lower bound of each vertex's cost for skipping.
+    for(const auto& y : y_) {
+      dcoef_.push_back(gram_coefficients(y, y));
+      ynorm_.push_back(FT(1 - 1e-9) * y.norm());
+    }
+    for(const auto& p : stencil_.pairs) pcoef_.push_back(gram_coefficients(y_[p[0]], y_[p[1]]));
+
     double longest = 0;
     for(const auto& y : y_) longest = (std::max)(longest, CGAL::to_double(y.norm()));
     constant_ = internal::Is_constant_tensor_field<TensorField>::value;
@@ -192,19 +219,28 @@ public:
       build_constant_tables();
       mask_const_ = noncausal_vertices(n_const_);
     } else {
+      const std::size_t nblocks = g.number_of_blocks();
       n_.resize(g.number_of_slots());
       scale_.resize(g.number_of_slots());
       mask_.resize(g.number_of_slots(), 0);
-      for(Node_index n = 0; n < Node_index(g.number_of_slots()); ++n) {
-        if(!g.is_node(n)) continue;
-        Eigen::Matrix<FT, D, D> M = m(n, g.coordinates(n));
-        double lmax = 0, lmin = 0;
-        n_[n] = internal::pack<FT, D>(
-            internal::checked_spd_inverse<FT, D>(M, [&] { return g.describe(n); }, &lmax, &lmin));
-        scale_[n] = FT(1) / CGAL::sqrt(FT(lmax));
-        max_step_ = (std::max)(max_step_, longest / std::sqrt(lmin));
-        mask_[n] = noncausal_vertices(n_[n]);
-      }
+      std::vector<double> block_step(nblocks, 0.0);
+      for_each_block<ConcurrencyTag>(nblocks, [&](std::size_t b) {
+        const Node_index first = Node_index(b * Discretization::block_size);
+        const Node_index last = Node_index(first + Discretization::block_size);
+        double step = 0;
+        for(Node_index n = first; n != last; ++n) {
+          if(!g.is_node(n)) continue;
+          Eigen::Matrix<FT, D, D> M = m(n, g.coordinates(n));
+          double lmax = 0, lmin = 0;
+          n_[n] = internal::pack<FT, D>(
+              internal::checked_spd_inverse<FT, D>(M, [&] { return g.describe(n); }, &lmax, &lmin));
+          scale_[n] = FT(1) / CGAL::sqrt(FT(lmax));
+          step = (std::max)(step, longest / std::sqrt(lmin));
+          mask_[n] = noncausal_vertices(n_[n]);
+        }
+        block_step[b] = step;
+      });
+      for(double st : block_step) max_step_ = (std::max)(max_step_, st);
     }
   }
 
@@ -225,7 +261,7 @@ public:
     const int nv = int(y_.size());
     const std::size_t b = Discretization::block_of(n);
     const std::size_t local = std::size_t(n) & (Discretization::block_size - 1);
-    if(grid_->needs_wrapping(b)) {
+    if(grid_->needs_wrapping(b) && near_wrap(n)) {
       for(int i = 0; i < nv; ++i) out[i] = grid_->neighbor(n, stencil_.vertices[i]);
     } else if(interior_[local]) {
       if(grid_->is_full_block(b)) {
@@ -268,14 +304,17 @@ public:
     const int nv = int(y_.size());
     changed &= all_vertices_;
     const internal::Packed_symmetric<FT, D>& N = constant_ ? n_const_ : n_[n];
+    const FT scale = constant_ ? scale_const_ : scale_[n];
+    Gram gram(N);  // the Gram entries of this node, computed when first needed
     for(std::uint32_t bits = changed; bits; bits &= bits - 1) {
       const int i = __builtin_ctz(bits);
-      if(v[i] < best) {
-        FT c = v[i] + (constant_ ? vcost_[i] : CGAL::sqrt(internal::bilinear<FT, D>(N, y_[i], y_[i])));
+      if(constant_) {
+        if(v[i] + vcost_[i] < best) best = v[i] + vcost_[i];
+      } else if(v[i] + scale * ynorm_[i] < best) {
+        const FT c = v[i] + CGAL::sqrt(diagonal(gram, i));
         if(c < best) best = c;
       }
     }
-    const FT scale = constant_ ? scale_const_ : scale_[n];
     // Triples first (3D): an accepted triple is the minimum over its closed triangle, so its
     // edges need no evaluation.
     std::uint64_t covered[2] = {0, 0};
@@ -290,7 +329,7 @@ public:
     }
     if constexpr(D == 3) {
       auto triple = [&](std::size_t s) {
-        if(evaluate_triple(s, N, scale, v, best))
+        if(evaluate_triple(s, gram, scale, v, best))
           for(int e : triple_pairs_[s]) cover(e);
       };
       if(few) {
@@ -312,12 +351,12 @@ public:
         const int i = __builtin_ctz(bits);
         const std::uint32_t earlier = changed & ((std::uint32_t(1) << i) - 1);
         for(int s : vertex_pairs_[i])
-          if(!(pair_mask_[s] & earlier) && !is_covered(s)) evaluate_pair(std::size_t(s), N, scale, v, best);
+          if(!(pair_mask_[s] & earlier) && !is_covered(s)) evaluate_pair(std::size_t(s), gram, scale, v, best);
       }
     } else {
       const std::size_t np = pair_mask_.size();
       for(std::size_t s = 0; s < np; ++s)
-        if((pair_mask_[s] & changed) && !is_covered(int(s))) evaluate_pair(s, N, scale, v, best);
+        if((pair_mask_[s] & changed) && !is_covered(int(s))) evaluate_pair(s, gram, scale, v, best);
     }
     return best;
   }
@@ -365,6 +404,99 @@ public:
   }
 
 private:
+  typedef internal::Packed_symmetric<FT, D> Packed;
+
+  // The Gram entries y_i^T N y_j of one node, each computed on first use.
+  struct Gram
+  {
+    explicit Gram(const Packed& n) : N(n) {}
+    const Packed& N;
+    FT d[max_vertices];
+    FT o[128];
+    std::uint32_t d_valid = 0;
+    std::uint64_t o_valid[2] = {0, 0};
+  };
+
+  // Whether a stencil vertex of n may leave the grid on some axis (where a periodic axis or a
+  // pole wraps it): only those nodes of a wrapping block need `neighbor()`; the others take the
+  // block tables like any node (moves out of the grid are `null_node` there, as without wrapping).
+  bool near_wrap(Node_index n) const
+  {
+    const auto gi = grid_->grid_index(n);
+    for(int a = 0; a < D; ++a)
+      if(gi[a] < stencil_.radius || gi[a] + stencil_.radius >= grid_->sizes()[a]) return true;
+    return false;
+  }
+
+  static FT dot(const Packed& c, const Packed& n)
+  {
+    FT r = c[0] * n[0];
+    for(std::size_t k = 1; k < c.size(); ++k) r += c[k] * n[k];
+    return r;
+  }
+
+  // The coefficients c with y^T N z = dot(c, N) for packed N.
+  static Packed gram_coefficients(const Coordinates& y, const Coordinates& z)
+  {
+    Packed c;
+    for(int a = 0; a < D; ++a)
+      for(int b = a; b < D; ++b)
+        c[internal::packed_index<D>(a, b)] = a == b ? y[a] * z[a] : y[a] * z[b] + y[b] * z[a];
+    return c;
+  }
+
+  FT diagonal(Gram& g, int i) const
+  {
+    if(!((g.d_valid >> i) & 1u)) {
+      g.d[i] = dot(dcoef_[i], g.N);
+      g.d_valid |= std::uint32_t(1) << i;
+    }
+    return g.d[i];
+  }
+
+  FT off_diagonal(Gram& g, int k) const
+  {
+    const std::uint64_t bit = std::uint64_t(1) << (k & 63);
+    if(!(g.o_valid[k >> 6] & bit)) {
+      g.o[k] = dot(pcoef_[std::size_t(k)], g.N);
+      g.o_valid[k >> 6] |= bit;
+    }
+    return g.o[k];
+  }
+
+  // Calls f(b) for every block b < nb, on TBB threads with Parallel_tag. An exception is that of
+  // the smallest block that throws, as in the sequential loop: blocks are independent and each
+  // stops at its first failure, so the message names the same node whatever the threads.
+  template <class ConcurrencyTag, class F>
+  static void for_each_block(std::size_t nb, const F& f)
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if constexpr(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
+      std::mutex mutex;
+      std::exception_ptr error;
+      std::atomic<std::size_t> failed(nb);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nb), [&](const tbb::blocked_range<std::size_t>& r) {
+        for(std::size_t b = r.begin(); b != r.end(); ++b) {
+          if(b > failed.load(std::memory_order_relaxed)) return;
+          try {
+            f(b);
+          } catch(...) {
+            std::lock_guard<std::mutex> lock(mutex);
+            if(b < failed.load()) {
+              failed.store(b);
+              error = std::current_exception();
+            }
+            return;
+          }
+        }
+      });
+      if(error) std::rethrow_exception(error);
+      return;
+    }
+#endif
+    for(std::size_t b = 0; b < nb; ++b) f(b);
+  }
+
   void build_constant_tables()
   {
     const auto& N = n_const_;
@@ -431,8 +563,7 @@ private:
 
   // A simplex cannot give less than its smallest value plus its distance from x, which is at
   // least sqrt(lambda_min(N)) times its Euclidean distance: those that cannot improve are skipped.
-  void evaluate_pair(std::size_t s, const internal::Packed_symmetric<FT, D>& N, FT scale, const FT* v,
-                     FT& best) const
+  void evaluate_pair(std::size_t s, Gram& gram, FT scale, const FT* v, FT& best) const
   {
     const FT inf = std::numeric_limits<FT>::infinity();
     const auto& p = stencil_.pairs[s];
@@ -446,16 +577,13 @@ private:
       return;
     }
     FT qbuf[4];
-    if(!internal::invert_gram_2(internal::bilinear<FT, D>(N, y_[p[0]], y_[p[0]]),
-                                internal::bilinear<FT, D>(N, y_[p[0]], y_[p[1]]),
-                                internal::bilinear<FT, D>(N, y_[p[1]], y_[p[1]]), qbuf))
+    if(!internal::invert_gram_2(diagonal(gram, p[0]), off_diagonal(gram, int(s)), diagonal(gram, p[1]), qbuf))
       return;
     if(internal::hopf_lax_simplex<FT, 2>(qbuf, vv, c) && c < best) best = c;
   }
 
   // Returns true if the triple's interior solution was accepted: then no edge of it can do better.
-  bool evaluate_triple(std::size_t s, const internal::Packed_symmetric<FT, D>& N, FT scale, const FT* v,
-                       FT& best) const
+  bool evaluate_triple(std::size_t s, Gram& gram, FT scale, const FT* v, FT& best) const
   {
     const FT inf = std::numeric_limits<FT>::infinity();
     const auto& t = stencil_.triples[s];
@@ -469,9 +597,7 @@ private:
       if(!internal::hopf_lax_simplex<FT, 3>(q, q + 9, q[12], vv, c)) return false;
     } else {
       FT gm[9], qbuf[9];
-      for(int i = 0; i < 3; ++i)
-        for(int j = 0; j < 3; ++j)
-          gm[3 * i + j] = internal::bilinear<FT, D>(N, y_[t[i]], y_[t[j]]);
+      triple_gram(s, gram, gm);
       if(!internal::invert_gram_3(gm, qbuf)) return false;
       if(!internal::hopf_lax_simplex<FT, 3>(qbuf, vv, c)) return false;
     }
@@ -479,21 +605,42 @@ private:
     return true;
   }
 
-  // Bit i set if vertex i lies in a non-causal simplex for the dual tensor N.
-  std::uint32_t noncausal_vertices(const internal::Packed_symmetric<FT, D>& N) const
+  // The full 3 x 3 Gram matrix of triple s (row-major).
+  void triple_gram(std::size_t s, Gram& gram, FT* gm) const
+  {
+    const auto& t = stencil_.triples[s];
+    const auto& tp = triple_pairs_[s];  // edges (t0, t1), (t1, t2), (t2, t0)
+    const FT o01 = off_diagonal(gram, tp[0]), o12 = off_diagonal(gram, tp[1]), o20 = off_diagonal(gram, tp[2]);
+    gm[0] = diagonal(gram, t[0]);
+    gm[1] = gm[3] = o01;
+    gm[2] = gm[6] = o20;
+    gm[4] = diagonal(gram, t[1]);
+    gm[5] = gm[7] = o12;
+    gm[8] = diagonal(gram, t[2]);
+  }
+
+  // Bit i set if vertex i lies in a non-causal simplex for the dual tensor N: a pair with
+  // G_01 < 0 (Q_01 > 0), a triple whose inverse Gram matrix has a positive off-diagonal entry,
+  // read from the sign of its cofactor (det > 0), without the inverse.
+  std::uint32_t noncausal_vertices(const Packed& N) const
   {
     std::uint32_t mask = 0;
-    for(const auto& p : stencil_.pairs)
-      if(internal::bilinear<FT, D>(N, y_[p[0]], y_[p[1]]) < FT(0))  // Q_01 > 0 iff G_01 < 0
-        mask |= (std::uint32_t(1) << p[0]) | (std::uint32_t(1) << p[1]);
+    Gram gram(N);
+    for(std::size_t k = 0; k < stencil_.pairs.size(); ++k)
+      if(off_diagonal(gram, int(k)) < FT(0))
+        mask |= pair_mask_[k];
     if constexpr(D == 3) {
-      for(const auto& t : stencil_.triples) {
-        FT gm[9], q[9];
-        for(int i = 0; i < 3; ++i)
-          for(int j = 0; j < 3; ++j)
-            gm[3 * i + j] = internal::bilinear<FT, D>(N, y_[t[i]], y_[t[j]]);
-        if(!internal::invert_gram_3(gm, q) || q[1] > FT(0) || q[2] > FT(0) || q[5] > FT(0))
-          mask |= (std::uint32_t(1) << t[0]) | (std::uint32_t(1) << t[1]) | (std::uint32_t(1) << t[2]);
+      for(std::size_t s = 0; s < stencil_.triples.size(); ++s) {
+        if((mask & triple_mask_[s]) == triple_mask_[s]) continue;
+        FT g[9];
+        triple_gram(s, gram, g);
+        const FT c00 = g[4] * g[8] - g[5] * g[7];
+        const FT c01 = g[5] * g[6] - g[3] * g[8];
+        const FT c02 = g[3] * g[7] - g[4] * g[6];
+        const FT det = g[0] * c00 + g[1] * c01 + g[2] * c02;
+        if(!(det > FT(0)) || g[2] * g[7] - g[1] * g[8] > FT(0) || g[1] * g[5] - g[2] * g[4] > FT(0) ||
+           g[2] * g[3] - g[0] * g[5] > FT(0))
+          mask |= triple_mask_[s];
       }
     }
     return mask;
@@ -543,6 +690,8 @@ private:
   std::vector<FT> scale_;  // 1 / sqrt(lambda_max(M)) = sqrt(lambda_min(N)) per node
   std::vector<FT> pair_euclid_, triple_euclid_, pair_lb_;
   std::vector<FT> vcost_, pair_q_, triple_q_;
+  std::vector<Packed> dcoef_, pcoef_;  // Gram coefficients of the vertices and of the pairs
+  std::vector<FT> ynorm_;              // |y_i| (1 - 1e-9): cost_i >= scale * ynorm_[i]
 };
 
 } // namespace Anisotropic_geodesic

@@ -104,6 +104,10 @@ public:
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
   /// An incident triangle of a node: the positions of its two other vertices in the node's ring.
   typedef std::array<std::uint8_t, 2> Ring_triangle;
+  /// A point of the mesh as a face and its barycentric coordinates, in the order of
+  /// `CGAL::Polygon_mesh_processing::Face_location` (`source(halfedge(f))`, `target(halfedge(f))`,
+  /// `target(next(halfedge(f)))`).
+  typedef CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, FT> Face_location;
 
   /// @}
 
@@ -266,6 +270,19 @@ public:
     return 3;
   }
 
+  /*!
+  Locates `p` on the mesh: `loc` receives the face nearest to `p` and the barycentric coordinates
+  of the point of that face nearest to `p`. Returns whether `p` lies on the mesh (see
+  `contains()`); `loc` is set in both cases when the coordinates of `p` are finite. `O(log n)`.
+  */
+  bool face_location(const Coordinates& p, Face_location& loc) const
+  {
+    Location l;
+    const bool on = locate(p, l, &loc.first);
+    loc.second = {l.weights[0], l.weights[1], l.weights[2]};
+    return on;
+  }
+
   /// @}
 
   /// \cond SKIP_IN_MANUAL
@@ -309,14 +326,18 @@ private:
     return s.str();
   }
 
-  bool locate(const Coordinates& p, Location& loc) const
+  bool locate(const Coordinates& p, Location& loc, face_descriptor* face = nullptr) const
   {
     for(int a = 0; a < 3; ++a)
-      if(!std::isfinite(CGAL::to_double(p[a]))) return false;
+      if(!std::isfinite(CGAL::to_double(p[a]))) {
+        loc.weights = {FT(0), FT(0), FT(0)};
+        return false;
+      }
     const Point_3 q(CGAL::to_double(p[0]), CGAL::to_double(p[1]), CGAL::to_double(p[2]));
     const auto fl = CGAL::Polygon_mesh_processing::locate_with_AABB_tree(
         q, *tree_, *tm_, CGAL::parameters::vertex_point_map(vpm_));
     const halfedge_descriptor h = halfedge(fl.first, *tm_);
+    if(face) *face = fl.first;
     // The barycentric coordinates refer to source(h), target(h), target(next(h)).
     loc.nodes = {node(source(h, *tm_)), node(target(h, *tm_)), node(target(next(h, *tm_), *tm_))};
     Coordinates closest = Coordinates::Zero();

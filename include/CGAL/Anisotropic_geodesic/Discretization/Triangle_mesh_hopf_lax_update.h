@@ -117,10 +117,16 @@ public:
         throw Invalid_input(s.str());
       }
     n_.resize(nn);
-    edge_begin_.assign(nn + 1, 0);
-    tri_begin_.assign(nn + 1, 0);
-    noncausal_.assign(nn, 0);
-    all_.assign(nn, 0);
+    head_.assign(nn + 1, Node_head());
+    std::size_t ne = 0, nt = 0;
+    for(Node_index n = 0; n < Node_index(nn); ++n) {
+      ne += d.ring_size(n);
+      nt += d.number_of_ring_triangles(n);
+    }
+    if(ne + 4 * nt >= std::size_t((std::numeric_limits<std::uint32_t>::max)()))
+      throw Invalid_input("Hopf_lax_update: the mesh is too large for 32-bit offsets of the update's data");
+    data_.reserve(ne + 4 * nt);
+    tri_ij_.reserve(nt);
     constexpr bool constant = internal::Is_constant_tensor_field_mesh<TensorField>::value;
     internal::Packed_symmetric<FT, 3> n_const{};
     if(constant) {
@@ -128,6 +134,8 @@ public:
       n_const = internal::pack<FT, 3>(internal::checked_spd_inverse<FT, 3>(
           M, [] { return std::string("every vertex (constant field)"); }));
     }
+    std::vector<Coordinates> y;  // the edge vectors of the current ring, reused
+    y.reserve(max_vertices);
     for(Node_index n = 0; n < Node_index(nn); ++n) {
       if(constant) {
         n_[n] = n_const;
@@ -139,15 +147,19 @@ public:
       const Coordinates x = d.coordinates(n);
       const Node_index* r = d.ring(n);
       const std::size_t rs = d.ring_size(n);
-      std::vector<Coordinates> y(rs);
+      y.resize(rs);
+      Node_head& h = head_[n];
+      h.data = std::uint32_t(data_.size());
+      h.tri = std::uint32_t(tri_ij_.size());
+      h.number_of_edges = std::uint8_t(rs);
+      h.number_of_triangles = std::uint8_t(d.number_of_ring_triangles(n));
+      h.all = rs == 32 ? ~std::uint32_t(0) : (std::uint32_t(1) << rs) - 1;
       for(std::size_t i = 0; i < rs; ++i) {
         y[i] = d.coordinates(r[i]) - x;
         const FT c = CGAL::sqrt(internal::bilinear<FT, 3>(N, y[i], y[i]));
-        edge_cost_.push_back(c);
+        data_.push_back(c);
         max_step_ = (std::max)(max_step_, CGAL::to_double(c));
       }
-      edge_begin_[n + 1] = edge_cost_.size();
-      all_[n] = rs == 32 ? ~std::uint32_t(0) : (std::uint32_t(1) << rs) - 1;
       const auto* t = d.ring_triangles(n);
       for(std::size_t k = 0; k < d.number_of_ring_triangles(n); ++k) {
         const Coordinates& ya = y[t[k][0]];
@@ -155,16 +167,17 @@ public:
         const FT g00 = internal::bilinear<FT, 3>(N, ya, ya), g01 = internal::bilinear<FT, 3>(N, ya, yb),
                  g11 = internal::bilinear<FT, 3>(N, yb, yb);
         Triangle tr;
-        tr.i = t[k][0];
-        tr.j = t[k][1];
-        if(!internal::invert_gram_2(g00, g01, g11, tr.q)) {
-          // Numerically flat in this metric: the edges alone serve.
-          tr.a = FT(0);
+        FT q[4];
+        if(!internal::invert_gram_2(g00, g01, g11, q)) {
+          // Numerically flat in this metric: the edges alone serve (an infinite lower bound
+          // skips the triangle).
+          tr.q00 = tr.q01 = tr.q11 = FT(0);
           tr.lb = std::numeric_limits<FT>::infinity();
         } else {
-          tr.q1[0] = tr.q[0] + tr.q[1];
-          tr.q1[1] = tr.q[2] + tr.q[3];
-          tr.a = tr.q1[0] + tr.q1[1];
+          // Q is symmetric (invert_gram_2 writes q[1] = q[2]): three entries suffice.
+          tr.q00 = q[0];
+          tr.q01 = q[1];
+          tr.q11 = q[3];
           // The N-distance from x to the edge [a, b]: no candidate of the triangle is below
           // min(v_a, v_b) plus it, so triangles that cannot improve are skipped.
           const FT ee = g00 - 2 * g01 + g11;
@@ -174,10 +187,13 @@ public:
           tr.lb = FT(1 - 1e-9) * CGAL::sqrt((std::max)(FT(0), d2));
         }
         if(g01 < FT(0))  // obtuse at x in the metric: Q_01 > 0
-          noncausal_[n] |= (std::uint32_t(1) << tr.i) | (std::uint32_t(1) << tr.j);
-        tris_.push_back(tr);
+          h.noncausal |= (std::uint32_t(1) << t[k][0]) | (std::uint32_t(1) << t[k][1]);
+        tri_ij_.push_back(t[k]);
+        data_.push_back(tr.lb);
+        data_.push_back(tr.q00);
+        data_.push_back(tr.q01);
+        data_.push_back(tr.q11);
       }
-      tri_begin_[n + 1] = tris_.size();
     }
   }
 
@@ -201,23 +217,35 @@ public:
   */
   FT evaluate(Node_index n, const FT* v, FT best, std::uint32_t changed = ~std::uint32_t(0)) const
   {
-    changed &= all_[n];
+    const Node_head& h = head_[n];
+    changed &= h.all;
     if(changed == 0) return best;
     const FT inf = std::numeric_limits<FT>::infinity();
-    const FT* cost = &edge_cost_[edge_begin_[n]];
+    const FT* cost = data_.data() + h.data;
+    // Branch-free minimum (the same result as `if(c < best) best = c`, NaN aside).
     for(std::uint32_t bits = changed; bits; bits &= bits - 1) {
       const int i = __builtin_ctz(bits);
-      const FT c = v[i] + cost[i];
-      if(c < best) best = c;
+      best = (std::min)(best, FT(v[i] + cost[i]));
     }
-    for(std::size_t k = tri_begin_[n]; k < tri_begin_[n + 1]; ++k) {
-      const Triangle& t = tris_[k];
-      if(!(((changed >> t.i) | (changed >> t.j)) & 1u)) continue;
-      FT vv[2] = {v[t.i], v[t.j]};
+    // The node's data is contiguous: the edge costs, then (lb, q00, q01, q11) per triangle;
+    // the ring positions of the triangles are in their own compact array (the skip test).
+    const Ring_triangle* ij = tri_ij_.data() + h.tri;
+    const FT* tq = cost + h.number_of_edges;
+    for(int k = 0; k < int(h.number_of_triangles); ++k) {
+      const int ti = ij[k][0], tj = ij[k][1];
+      if(!(((changed >> ti) | (changed >> tj)) & 1u)) continue;
+      FT vv[2] = {v[ti], v[tj]};
       if(!(vv[0] < inf && vv[1] < inf)) continue;
-      if(!((std::min)(vv[0], vv[1]) + t.lb < best)) continue;
+      const FT* tr = tq + 4 * k;
+      if(!((std::min)(vv[0], vv[1]) + tr[0] < best)) continue;
+      const Triangle t{tr[1], tr[2], tr[3], tr[0]};
+      // The full Q, its row sums and their sum, in the operation order of the precomputed
+      // values they replace (the same bits).
+      const FT q[4] = {t.q00, t.q01, t.q01, t.q11};
+      const FT q1[2] = {FT(t.q00 + t.q01), FT(t.q01 + t.q11)};
+      const FT a = q1[0] + q1[1];
       FT c;
-      if(internal::hopf_lax_simplex<FT, 2>(t.q, t.q1, t.a, vv, c) && c < best) best = c;
+      if(internal::hopf_lax_simplex<FT, 2>(q, q1, a, vv, c) && c < best) best = c;
     }
     return best;
   }
@@ -228,7 +256,7 @@ public:
   /// Whether ring vertex `j` of `m` lies in a triangle that is obtuse at `m` in its metric (a
   /// non-causal simplex): then a new value of that vertex may lower `m` even if it is above
   /// `m`'s value.
-  bool may_depend_downwind(Node_index m, int j) const { return (noncausal_[m] >> j) & 1u; }
+  bool may_depend_downwind(Node_index m, int j) const { return (head_[m].noncausal >> j) & 1u; }
 
   /// The cost `sqrt(d^T M3(n)^-1 d)` of the straight displacement `d` from `n`.
   FT distance(Node_index n, const Coordinates& d) const
@@ -245,26 +273,36 @@ public:
   /// The number of vertices with a non-causal (metric-obtuse) incident triangle.
   std::size_t number_of_noncausal_vertices() const
   {
-    return std::size_t(std::count_if(noncausal_.begin(), noncausal_.end(), [](std::uint32_t b) { return b != 0; }));
+    return std::size_t(std::count_if(head_.begin(), head_.end() - 1, [](const Node_head& h) { return h.noncausal != 0; }));
   }
 
   /// \cond SKIP_IN_MANUAL
 private:
+  typedef typename Discretization::Ring_triangle Ring_triangle;
+  // The inverse Gram matrix Q of a triangle (symmetric: three entries) and the lower bound of
+  // its candidates.
   struct Triangle
   {
-    FT q[4];
-    FT q1[2];
-    FT a;
+    FT q00, q01, q11;
     FT lb;
-    std::uint8_t i, j;
+  };
+
+  // Per node, 16 bytes: where its data starts, its sizes, and two ring masks (all ring bits; the
+  // ring bits in non-causal triangles).
+  struct Node_head
+  {
+    std::uint32_t data = 0, tri = 0;
+    std::uint32_t all = 0, noncausal = 0;
+    std::uint8_t number_of_edges = 0, number_of_triangles = 0;
   };
 
   const Discretization* d_;
   std::vector<internal::Packed_symmetric<FT, 3>> n_;
-  std::vector<std::size_t> edge_begin_, tri_begin_;
-  std::vector<FT> edge_cost_;
-  std::vector<Triangle> tris_;
-  std::vector<std::uint32_t> noncausal_, all_;  // per node: ring bits in non-causal triangles; all ring bits
+  std::vector<Node_head> head_;
+  // Per node, contiguous (one evaluation reads one run of memory): the edge costs, then
+  // (lb, q00, q01, q11) per incident triangle.
+  std::vector<FT> data_;
+  std::vector<Ring_triangle> tri_ij_;  // per triangle: the ring positions of its two other vertices
   double max_step_ = 0;
   /// \endcond
 };

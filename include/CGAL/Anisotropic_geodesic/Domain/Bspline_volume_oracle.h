@@ -18,6 +18,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -86,8 +88,10 @@ defined; the normal derivative vanishes on the faces.
 Evaluation touches the 4 x 4 x 4 coefficients around the point, with weights computed in
 closed form; it allocates nothing, and costs about 200 multiply-adds with derivatives.
 Construction is linear in the number of voxels (three passes of the recursive prefilter, plus
-\f$ O(\sigma/h) \f$ per voxel for the optional smoothing); the coefficients take
-`(nx+2)(ny+2)(nz+2) * sizeof(Coefficient)` bytes.
+\f$ O(\sigma/h) \f$ per voxel for the optional smoothing; the passes run on TBB threads when
+TBB is linked, with the same result); the coefficients take
+`(nx+2)(ny+2)(nz+2) * sizeof(Coefficient)` bytes, shared by the copies of the oracle (they are
+immutable), so that copying it (as `Implicit_curvature_tensor_metric` does) costs no memory.
 
 \tparam GeomTraits a model of `AnisotropicGeodesicTraits`.
 \tparam Coefficient the storage type of the spline coefficients (`double` by default; `float`
@@ -229,6 +233,74 @@ public:
   /// The world box of the voxel centres, `(min corner, max corner)`.
   std::pair<Vector, Vector> bounding_box() const { return box_; }
 
+  /*!
+  Bounds of the function (as `value()` returns it) and of the norm of its world gradient over the
+  axis-aligned world box `[lo, hi]`: `fmin <= value(x) <= fmax` and `|grad value(x)| <= gmax` for
+  every `x` of the box. They follow from the convex-hull property of B-splines: the spline at a
+  point is a convex combination of the 4 x 4 x 4 coefficients of its support, and its derivative
+  along a voxel axis a convex combination of the differences of consecutive coefficients along
+  that axis. `make_implicit_band()` uses them to cull bricks exactly, sharp edges included.
+  Linear in the number of coefficients whose support meets the box.
+  */
+  void bounds_on_box(const Vector& lo, const Vector& hi, FT& fmin, FT& fmax, FT& gmax) const
+  {
+    // Voxel-coordinate range of the box (the 8 corners), folded by the mirror continuation.
+    double ulo[3], uhi[3];
+    for(int a = 0; a < 3; ++a) {
+      ulo[a] = std::numeric_limits<double>::infinity();
+      uhi[a] = -ulo[a];
+    }
+    for(int c = 0; c < 8; ++c) {
+      Eigen::Vector3d d;
+      for(int a = 0; a < 3; ++a) d[a] = CGAL::to_double(((c >> a) & 1) ? hi[a] : lo[a]) - origin_[a];
+      const Eigen::Vector3d u = to_voxel_ * d;
+      for(int a = 0; a < 3; ++a) {
+        ulo[a] = (std::min)(ulo[a], u[a]);
+        uhi[a] = (std::max)(uhi[a], u[a]);
+      }
+    }
+    std::size_t first[3], last[3];
+    for(int a = 0; a < 3; ++a) {
+      const double end = double(n_[a] - 1);
+      double l = (std::max)(0.0, (std::min)(ulo[a], 2.0 * end - uhi[a]));
+      double h = (std::min)(end, (std::max)(uhi[a], -ulo[a]));
+      if(!(l <= h)) {  // beyond one mirror period, or not finite: the whole image
+        l = 0;
+        h = end;
+      }
+      // Cells as in support(): start in [0, n-2]; the support of cell i spans padded i..i+3.
+      const double top = double(n_[a] - 2);
+      first[a] = std::size_t((std::min)(top, std::floor(l)));
+      last[a] = std::size_t((std::min)(top, std::floor(h))) + 3;
+    }
+    double vmin = std::numeric_limits<double>::infinity(), vmax = -vmin, dmax[3] = {0, 0, 0};
+    for(std::size_t k = first[2]; k <= last[2]; ++k)
+      for(std::size_t j = first[1]; j <= last[1]; ++j) {
+        const Coefficient* row = coef_->data() + stride_[1] * j + stride_[2] * k;
+        for(std::size_t i = first[0]; i <= last[0]; ++i) {
+          const double v = double(row[i]);
+          vmin = (std::min)(vmin, v);
+          vmax = (std::max)(vmax, v);
+          if(i > first[0]) dmax[0] = (std::max)(dmax[0], std::abs(v - double(row[i - 1])));
+          if(j > first[1]) dmax[1] = (std::max)(dmax[1], std::abs(v - double(row[i - stride_[1]])));
+          if(k > first[2]) dmax[2] = (std::max)(dmax[2], std::abs(v - double(row[i - stride_[2]])));
+        }
+      }
+    // World gradient A^-T g_u: |.| <= |A^-1|_F |g_u| (exactly the per-axis scaling when axis-aligned).
+    double g2 = 0;
+    if(axis_aligned_) {
+      for(int a = 0; a < 3; ++a) g2 += (to_voxel_(a, a) * dmax[a]) * (to_voxel_(a, a) * dmax[a]);
+    } else {
+      g2 = to_voxel_.squaredNorm() * (dmax[0] * dmax[0] + dmax[1] * dmax[1] + dmax[2] * dmax[2]);
+    }
+    // A little slack for the rounding of the evaluation itself.
+    const double slack = 1e-12 * (std::max)(std::abs(vmin), std::abs(vmax));
+    const double lo_v = sign_ > 0 ? vmin : -vmax, hi_v = sign_ > 0 ? vmax : -vmin;
+    fmin = FT(lo_v - slack);
+    fmax = FT(hi_v + slack);
+    gmax = FT(std::sqrt(g2) * (1 + 1e-12));
+  }
+
   /// @}
 
   /// \name Access
@@ -239,11 +311,11 @@ public:
   /// The image dimensions `(nx, ny, nz)`.
   std::array<std::size_t, 3> dimensions() const { return {{n_[0], n_[1], n_[2]}}; }
   /// Memory held by the coefficients, in bytes.
-  std::size_t memory_bytes() const { return coef_.capacity() * sizeof(Coefficient); }
+  std::size_t memory_bytes() const { return coef_->capacity() * sizeof(Coefficient); }
   /// The spline coefficient of voxel `(i,j,k)` (before any sign flip). \pre `i < nx`, `j < ny`, `k < nz`.
   double coefficient(std::size_t i, std::size_t j, std::size_t k) const
   {
-    return double(coef_[(i + 1) + stride_[1] * (j + 1) + stride_[2] * (k + 1)]);
+    return double((*coef_)[(i + 1) + stride_[1] * (j + 1) + stride_[2] * (k + 1)]);
   }
 
   /// @}
@@ -273,17 +345,22 @@ private:
     stride_[0] = 1;
     stride_[1] = p[0];
     stride_[2] = p[0] * p[1];
-    coef_.assign(p[0] * p[1] * p[2], Coefficient(0));
+    auto coef = std::make_shared<std::vector<Coefficient>>(p[0] * p[1] * p[2], Coefficient(0));
+    const std::size_t si0 = std::size_t(internal::mirror_index(-1, std::ptrdiff_t(n_[0])));
+    const std::size_t si1 = std::size_t(internal::mirror_index(std::ptrdiff_t(n_[0]), std::ptrdiff_t(n_[0])));
     for(std::size_t k = 0; k < p[2]; ++k) {
       const std::size_t sk = std::size_t(internal::mirror_index(std::ptrdiff_t(k) - 1, std::ptrdiff_t(n_[2])));
       for(std::size_t j = 0; j < p[1]; ++j) {
         const std::size_t sj = std::size_t(internal::mirror_index(std::ptrdiff_t(j) - 1, std::ptrdiff_t(n_[1])));
-        for(std::size_t i = 0; i < p[0]; ++i) {
-          const std::size_t si = std::size_t(internal::mirror_index(std::ptrdiff_t(i) - 1, std::ptrdiff_t(n_[0])));
-          coef_[i + stride_[1] * j + stride_[2] * k] = Coefficient(c[si + n_[0] * (sj + n_[1] * sk)]);
-        }
+        const double* src = c.data() + n_[0] * (sj + n_[1] * sk);
+        Coefficient* dst = coef->data() + stride_[1] * j + stride_[2] * k;
+        // Only the two ends of a row are mirrored.
+        dst[0] = Coefficient(src[si0]);
+        for(std::size_t i = 0; i < n_[0]; ++i) dst[i + 1] = Coefficient(src[i]);
+        dst[n_[0] + 1] = Coefficient(src[si1]);
       }
     }
+    coef_ = std::move(coef);
   }
 
   // Voxel coordinates of x, folded into [0, n-1] by mirror symmetry; s[a] = -1 where the fold
@@ -334,7 +411,7 @@ private:
   double evaluate_value(const double u[3]) const
   {
     internal::Cubic_bspline_weights wt[3];
-    const Coefficient* c0 = coef_.data() + support(u, wt);
+    const Coefficient* c0 = coef_->data() + support(u, wt);
     double v = 0;
     for(int mz = 0; mz < 4; ++mz) {
       double bz = 0;
@@ -354,7 +431,7 @@ private:
   void evaluate_derivatives(const double u[3], double& v, double g[3], double h[6]) const
   {
     internal::Cubic_bspline_weights wt[3];
-    const Coefficient* c0 = coef_.data() + support(u, wt);
+    const Coefficient* c0 = coef_->data() + support(u, wt);
     const internal::Cubic_bspline_weights &wx = wt[0], &wy = wt[1], &wz = wt[2];
     v = g[0] = g[1] = g[2] = 0;
     for(int q = 0; q < 6; ++q) h[q] = 0;
@@ -393,7 +470,8 @@ private:
   Bspline_volume_options options_;
   std::size_t n_[3];
   std::size_t stride_[3];
-  std::vector<Coefficient> coef_;
+  // Shared, immutable after construction: copies of the oracle (the metric keeps one) cost nothing.
+  std::shared_ptr<const std::vector<Coefficient>> coef_;
   double sign_ = 1.0;
   double iso_ = 0;
   double origin_[3];

@@ -95,7 +95,7 @@ public:
   Implicit_surface_from_functor(const F& f, const FT& iso, const Vector& box_min, const Vector& box_max)
     : f_(f), iso_(iso), lo_(box_min), hi_(box_max)
   {
-    internal::check_implicit_finite("Implicit_surface_from_functor", "iso-value", iso);
+    internal::check_finite_parameter("Implicit_surface_from_functor", "iso-value", iso);
     for(int a = 0; a < 3; ++a)
       if(!std::isfinite(CGAL::to_double(lo_[a])) || !std::isfinite(CGAL::to_double(hi_[a])) || !(lo_[a] < hi_[a])) {
         std::ostringstream s;

@@ -7,6 +7,7 @@
 #define CGAL_ANISOTROPIC_GEODESIC_DOMAIN_IMPLICIT_SURFACES_H
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
 #include <CGAL/number_utils.h>
 
@@ -41,30 +42,6 @@ enum class Implicit_function_form
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-
-template <class FT>
-void check_implicit_positive(const char* who, const char* name, const FT& v)
-{
-  const double d = CGAL::to_double(v);
-  if(!std::isfinite(d) || !(d > 0)) {
-    std::ostringstream s;
-    s.precision(17);
-    s << who << ": " << name << " = " << d << " must be finite and positive";
-    throw Invalid_input(s.str());
-  }
-}
-
-template <class FT>
-void check_implicit_finite(const char* who, const char* name, const FT& v)
-{
-  const double d = CGAL::to_double(v);
-  if(!std::isfinite(d)) {
-    std::ostringstream s;
-    s.precision(17);
-    s << who << ": " << name << " = " << d << " must be finite";
-    throw Invalid_input(s.str());
-  }
-}
 
 // A number type `NT` (interval or exact) from a parameter of the oracle (a double).
 template <class NT, class FT>
@@ -121,10 +98,10 @@ public:
                   Implicit_function_form form = Implicit_function_form::Squared, const FT& margin = FT(-1))
     : c_(center), R_(R), form_(form)
   {
-    internal::check_implicit_positive("Implicit_sphere", "radius R", R);
+    internal::check_positive_parameter("Implicit_sphere", "radius R", R);
     for(int a = 0; a < 3; ++a)
-      internal::check_implicit_finite("Implicit_sphere", "center coordinate", center[a]);
-    internal::check_implicit_finite("Implicit_sphere", "margin", margin);
+      internal::check_finite_parameter("Implicit_sphere", "center coordinate", center[a]);
+    internal::check_finite_parameter("Implicit_sphere", "margin", margin);
     m_ = margin < FT(0) ? R / FT(4) : margin;
   }
   /// @}
@@ -255,8 +232,8 @@ public:
                  const FT& margin = FT(-1))
     : R_(R), r_(r), form_(form)
   {
-    internal::check_implicit_positive("Implicit_torus", "major radius R", R);
-    internal::check_implicit_positive("Implicit_torus", "minor radius r", r);
+    internal::check_positive_parameter("Implicit_torus", "major radius R", R);
+    internal::check_positive_parameter("Implicit_torus", "minor radius r", r);
     if(!(r < R)) {
       std::ostringstream s;
       s.precision(17);
@@ -264,7 +241,7 @@ public:
         << CGAL::to_double(R) << " (a ring torus)";
       throw Invalid_input(s.str());
     }
-    internal::check_implicit_finite("Implicit_torus", "margin", margin);
+    internal::check_finite_parameter("Implicit_torus", "margin", margin);
     m_ = margin < FT(0) ? r / FT(2) : margin;
   }
   /// @}
@@ -399,10 +376,10 @@ public:
   Implicit_ellipsoid(const FT& a, const FT& b, const FT& c, const FT& margin = FT(-1))
     : ax_{a, b, c}
   {
-    internal::check_implicit_positive("Implicit_ellipsoid", "semi-axis a", a);
-    internal::check_implicit_positive("Implicit_ellipsoid", "semi-axis b", b);
-    internal::check_implicit_positive("Implicit_ellipsoid", "semi-axis c", c);
-    internal::check_implicit_finite("Implicit_ellipsoid", "margin", margin);
+    internal::check_positive_parameter("Implicit_ellipsoid", "semi-axis a", a);
+    internal::check_positive_parameter("Implicit_ellipsoid", "semi-axis b", b);
+    internal::check_positive_parameter("Implicit_ellipsoid", "semi-axis c", c);
+    internal::check_finite_parameter("Implicit_ellipsoid", "margin", margin);
     const FT lo = (std::min)(a, (std::min)(b, c));
     m_ = margin < FT(0) ? lo / FT(4) : margin;
   }

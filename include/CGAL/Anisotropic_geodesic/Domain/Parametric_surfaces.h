@@ -8,6 +8,7 @@
 
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surface_jet.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
 #include <CGAL/number_utils.h>
 
@@ -20,42 +21,6 @@
 namespace CGAL {
 namespace Anisotropic_geodesic {
 namespace internal {
-
-template <class FT>
-std::string number_to_string(const FT& x)
-{
-  std::ostringstream s;
-  s.precision(17);
-  s << CGAL::to_double(x);
-  return s.str();
-}
-
-template <class FT>
-void check_finite_parameter(const char* surface, const char* name, const FT& x)
-{
-  if(!std::isfinite(CGAL::to_double(x)))
-    throw Invalid_input(std::string(surface) + ": " + name + " = " + number_to_string(x) + " is not finite");
-}
-
-template <class FT>
-void check_positive_parameter(const char* surface, const char* name, const FT& x)
-{
-  check_finite_parameter(surface, name, x);
-  // `!(x > 0)` and not `x <= 0` so that the message is right whatever the number type does.
-  if(!(x > FT(0)))
-    throw Invalid_input(std::string(surface) + ": " + name + " = " + number_to_string(x) + " must be positive");
-}
-
-template <class FT>
-void check_parameter_interval(const char* surface, const char* lo_name, const FT& lo,
-                              const char* hi_name, const FT& hi)
-{
-  check_finite_parameter(surface, lo_name, lo);
-  check_finite_parameter(surface, hi_name, hi);
-  if(!(lo < hi))
-    throw Invalid_input(std::string(surface) + ": empty parameter interval, " + lo_name + " = " +
-                        number_to_string(lo) + " must be smaller than " + hi_name + " = " + number_to_string(hi));
-}
 
 // Trigonometric functions are evaluated in double: the models only need `FT` to be constructible
 // from a double, as for every kernel with an inexact `FT` the package targets.

@@ -95,12 +95,13 @@ public:
 
   /*!
   Prepares a solver on `d` for tensor field `m` with stencil `s`: the tensors are evaluated
-  and checked here (see `Hopf_lax_update`).
+  and checked here (see `Hopf_lax_update`), by several threads with a parallel `ConcurrencyTag`
+  if the local update takes the tag as a fourth constructor argument.
   \throws Invalid_input for a tensor that is not finite or not SPD, naming the node.
   */
   Fast_iterative_method(const Discretization& d, const TensorField& m,
                         const Stencil& s = Local_update::default_stencil())
-    : d_(&d), update_(d, m, s)
+    : d_(&d), update_(make_local_update(d, m, s))
   {}
 
   /// The local update (tensors and stencil).
@@ -168,6 +169,17 @@ public:
 
   /// \cond SKIP_IN_MANUAL
 private:
+  // A local update that accepts the concurrency tag prepares its tensors with it (the concept
+  // requires only the three-argument constructor).
+  static Local_update make_local_update(const Discretization& d, const TensorField& m, const Stencil& s)
+  {
+    if constexpr(std::is_constructible<Local_update, const Discretization&, const TensorField&, const Stencil&,
+                                       ConcurrencyTag>::value)
+      return Local_update(d, m, s, ConcurrencyTag());
+    else
+      return Local_update(d, m, s);
+  }
+
   struct Source
   {
     bool is_node;
@@ -209,6 +221,9 @@ private:
                           " must be finite and >= 0");
     if(o.number_of_threads < 0)
       throw Invalid_input("number of threads " + std::to_string(o.number_of_threads) + " must be >= 0");
+    if(o.region != nullptr && o.region->size() != d_->number_of_slots())
+      throw Invalid_input("region of " + std::to_string(o.region->size()) + " entries; the discretization has " +
+                          std::to_string(d_->number_of_slots()) + " slots");
   }
 
   // One solve: the state arrays and the iteration.
@@ -301,8 +316,9 @@ private:
       cur_v.assign(slots * K, inf);
       if(!single) cur_l.assign(slots * K, -1);
       state.assign(slots, ABSENT);
+      const std::uint8_t* region = opt.region ? opt.region->data() : nullptr;
       for(std::size_t n = 0; n < slots; ++n)
-        if(d.is_node(Node_index(n))) state[n] = FREE;
+        if(d.is_node(Node_index(n)) && (region == nullptr || region[n] != 0)) state[n] = FREE;
       flags.assign(slots, 0);
       dirty.assign(slots, 0);
       work.assign(nblocks * words, 0);
@@ -310,7 +326,7 @@ private:
 
       std::vector<Node_index> frozen;
       auto set_source_value = [&](Node_index n, FT value, int label) {
-        if(value > cutoff) return;
+        if(value > cutoff || state[n] == ABSENT) return;  // (ABSENT: outside `Fim_options::region`)
         if(state[n] != FROZEN) {
           state[n] = FROZEN;
           frozen.push_back(n);

@@ -7,8 +7,10 @@
 #define CGAL_ANISOTROPIC_GEODESIC_SOLVER_FIM_OPTIONS_H
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <limits>
+#include <vector>
 
 namespace CGAL {
 namespace Anisotropic_geodesic {
@@ -98,6 +100,11 @@ struct Fim_options
   int max_block_sweeps = 1;
   /// Called after each iteration; return `false` to stop the solve.
   std::function<bool(const Fim_progress&)> progress;
+  /// If not null, restricts the solve to the slots `n` with `(*region)[n] != 0` (one entry per
+  /// slot of the discretization): the other nodes are treated as absent, so no front enters or
+  /// crosses them and they stay unreached; sources on them are ignored. The vector must outlive
+  /// the solve. Used by `segment_into_shape_clusters()` to solve inside one cluster.
+  const std::vector<std::uint8_t>* region = nullptr;
 };
 
 } // namespace Anisotropic_geodesic

@@ -9,6 +9,11 @@
 // Details of Bspline_volume_oracle: the 1D cubic B-spline weights, the interpolating prefilter
 // and the Gaussian pre-smoothing, on strided lines of a 3D array. Not part of the public API.
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -101,28 +106,58 @@ inline std::vector<double> gaussian_kernel(double sigma)
 }
 
 // Convolves one strided line with `kernel` (odd size), mirror boundary. tmp: >= n doubles.
+// The line is first extended by mirror symmetry (no index folding in the inner loop); the sums
+// are the same, term by term, as with folded indices.
 inline void convolve_line(double* c, std::size_t n, std::size_t stride, const std::vector<double>& kernel,
                           double* tmp)
 {
   const std::ptrdiff_t r = std::ptrdiff_t(kernel.size() / 2), nn = std::ptrdiff_t(n);
+  std::vector<double> ext(std::size_t(nn + 2 * r));
+  for(std::ptrdiff_t j = 0; j < nn + 2 * r; ++j) ext[std::size_t(j)] = c[mirror_index(j - r, nn) * std::ptrdiff_t(stride)];
+  const double* k = kernel.data();
   for(std::ptrdiff_t i = 0; i < nn; ++i) {
+    const double* e = ext.data() + i;
     double s = 0;
-    for(std::ptrdiff_t m = -r; m <= r; ++m) s += kernel[m + r] * c[mirror_index(i + m, nn) * std::ptrdiff_t(stride)];
+    for(std::ptrdiff_t m = 0; m <= 2 * r; ++m) s += k[m] * e[m];
     tmp[i] = s;
   }
   for(std::size_t i = 0; i < n; ++i) c[i * stride] = tmp[i];
 }
 
 // Applies `line_op(ptr, n, stride, tmp)` to every line along `axis` of the nx*ny*nz array (x fastest).
+// Lines along y and z are strided: they are copied in batches of adjacent lines (one cache line of
+// each) to a contiguous buffer, processed there and copied back, which changes no value. With TBB
+// the slices are processed in parallel (the lines are independent: same result).
 template <class LineOp>
 void for_each_line(std::vector<double>& a, const std::size_t dims[3], int axis, LineOp line_op)
 {
   const std::size_t stride[3] = {1, dims[0], dims[0] * dims[1]};
   const int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;
-  std::vector<double> tmp(dims[axis]);
-  for(std::size_t q = 0; q < dims[v]; ++q)
-    for(std::size_t p = 0; p < dims[u]; ++p)
-      line_op(a.data() + p * stride[u] + q * stride[v], dims[axis], stride[axis], tmp.data());
+  const std::size_t n = dims[axis], batch = 8;
+  auto slices = [&](std::size_t q0, std::size_t q1) {
+    std::vector<double> tmp(n), buf(axis == 0 ? 0 : batch * n);
+    for(std::size_t q = q0; q < q1; ++q) {
+      if(axis == 0) {
+        for(std::size_t p = 0; p < dims[u]; ++p) line_op(a.data() + p * stride[u] + q * stride[v], n, 1, tmp.data());
+        continue;
+      }
+      for(std::size_t p0 = 0; p0 < dims[u]; p0 += batch) {
+        const std::size_t nb = (std::min)(batch, dims[u] - p0);
+        double* base = a.data() + p0 * stride[u] + q * stride[v];
+        for(std::size_t k = 0; k < n; ++k)
+          for(std::size_t l = 0; l < nb; ++l) buf[l * n + k] = base[l + k * stride[axis]];
+        for(std::size_t l = 0; l < nb; ++l) line_op(buf.data() + l * n, n, 1, tmp.data());
+        for(std::size_t k = 0; k < n; ++k)
+          for(std::size_t l = 0; l < nb; ++l) base[l + k * stride[axis]] = buf[l * n + k];
+      }
+    }
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, dims[v]),
+                    [&](const tbb::blocked_range<std::size_t>& r) { slices(r.begin(), r.end()); });
+#else
+  slices(0, dims[v]);
+#endif
 }
 
 } // namespace internal

@@ -1,0 +1,69 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+
+// `segment` and `match` as functions, for their subcommands and for the demo's gallery.
+
+#ifndef AG_CLI_SEGMENT_COMMAND_H
+#define AG_CLI_SEGMENT_COMMAND_H
+
+#include "demo_case.h"
+#include "output.h"
+#include "plane_problem.h"
+#include "surface_model.h"
+#include "surface_problem.h"
+
+#include <CGAL/Anisotropic_geodesic/Segmentation/segment_into_shape_clusters.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace ag_cli {
+
+/// A segmentation of a parametric surface as read from the command line.
+struct Segment_problem
+{
+  explicit Segment_problem(Any_surface s) : surface(std::move(s)) {}
+  Any_surface surface;
+  /// The surface spec as written.
+  std::string surface_spec;
+  /// Nodes along u and v.
+  std::array<int, 2> grid{{200, 200}};
+  /// "difference" (MDC, seeds by g1 g2) or "curvature" (MC, seeds by |K|).
+  Surface_metric_spec metric;
+  /// Levels, radii and their reading; the solver entry is filled from `solver`.
+  CGAL::Anisotropic_geodesic::Shape_cluster_options<double> options;
+  Solver_settings solver;
+};
+
+/*!
+Segments `p.surface` and writes into `out.directory`: summary.json (`segmentation` with the
+statistics and the clusters per level, `segments` [{level, label, parent, seed {at, point},
+epsilon, nodes, area, signature {eigenvalues, mean}}]), segments.png (one panel per level,
+clusters in distinct colours, seeds as dots) and segments.ply (the finest labels per vertex).
+*/
+Json segment_surface(const Segment_problem& p, const Output_target& out);
+
+/*!
+Matches the clusters (at `level`, -1: each shape's finest) of the segmented shape `a` with those
+of every shape of `bs` (output folders of `segment`, or their summary.json), and writes
+summary.json (`matches`) and scatter.png into `out.directory`. Throws Usage_error naming the
+option and the folder for a missing or malformed summary.
+*/
+Json match_shapes(const std::string& a, const std::vector<std::string>& bs, int level, const std::string& title,
+                  const Output_target& out);
+
+/*!
+The demo's segmentation gallery and matching figure: `segment_compound_cylinder` and
+`segment_face` (MDC, two levels, paper Fig. 3 and 8), `segment_torus` and `segment_torus_scaled`
+(the torus and its copy scaled by two), and `match` (the two tori and the face, paper Fig. 7),
+which reads the folders of the segment cases beside its own. `common` carries --threads and
+--verbose.
+*/
+std::vector<Demo_case> segment_demo_cases(const Solver_settings& common);
+
+} // namespace ag_cli
+
+#endif // AG_CLI_SEGMENT_COMMAND_H

@@ -1,0 +1,134 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+
+#ifndef CGAL_ANISOTROPIC_GEODESIC_SIGNATURE_MATCH_SHAPE_CLUSTERS_H
+#define CGAL_ANISOTROPIC_GEODESIC_SIGNATURE_MATCH_SHAPE_CLUSTERS_H
+
+#include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/Signature/internal/min_cost_assignment.h>
+#include <CGAL/Anisotropic_geodesic/Signature/shape_cluster_signature.h>
+
+#include <CGAL/number_utils.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Anisotropic_geodesic {
+
+/*!
+\ingroup PkgAnisotropicGeodesicSignature
+
+\brief The distance between two signatures: the Euclidean distance of their eigenvalue vectors
+`lambda_C` relative to the sum of their norms,
+\f[ d(a, b) = \frac{\| \lambda_a - \lambda_b \|}{\| \lambda_a \| + \| \lambda_b \|} \in [0, 1] \f]
+(0 when both are zero). Relative, so that it compares the shapes of the curvature-change
+distributions of clusters whose overall amount of change differs, and bounded, so that `1 - d` is
+a similarity in `[0, 1]`.
+\throws Invalid_input if an eigenvalue is not finite.
+*/
+template <class FT>
+FT shape_cluster_signature_distance(const Shape_cluster_signature<FT>& a, const Shape_cluster_signature<FT>& b)
+{
+  double diff = 0, na = 0, nb = 0;
+  for(int i = 0; i < 4; ++i) {
+    const double x = CGAL::to_double(a.eigenvalues[std::size_t(i)]), y = CGAL::to_double(b.eigenvalues[std::size_t(i)]);
+    if(!std::isfinite(x) || !std::isfinite(y))
+      throw Invalid_input("shape_cluster_signature_distance: an eigenvalue of cluster " +
+                          std::to_string(std::isfinite(x) ? b.label : a.label) + " is not finite");
+    diff += (x - y) * (x - y);
+    na += x * x;
+    nb += y * y;
+  }
+  const double s = std::sqrt(na) + std::sqrt(nb);
+  return s > 0 ? FT(std::sqrt(diff) / s) : FT(0);
+}
+
+/*!
+\ingroup PkgAnisotropicGeodesicSignature
+\brief One matched pair of clusters.
+*/
+template <class FT>
+struct Shape_cluster_match
+{
+  /// Index of the cluster in the first list.
+  int first = -1;
+  /// Index of the cluster in the second list.
+  int second = -1;
+  /// `shape_cluster_signature_distance()` of the two.
+  FT distance = FT(0);
+  /// `1 - distance`.
+  FT similarity = FT(1);
+};
+
+/*!
+\ingroup PkgAnisotropicGeodesicSignature
+\brief The result of `match_shape_clusters()`.
+*/
+template <class FT>
+struct Shape_cluster_matching
+{
+  /// The matched pairs, by increasing `first`.
+  std::vector<Shape_cluster_match<FT>> pairs;
+  /// The clusters of the first list left unmatched.
+  std::vector<int> unmatched_first;
+  /// The clusters of the second list left unmatched.
+  std::vector<int> unmatched_second;
+  /// The sum of the distances of the pairs: the minimum over all assignments.
+  FT total_distance = FT(0);
+  /// The mean similarity of the pairs, in `[0, 1]` (1: identical signatures); 0 without pairs.
+  FT similarity = FT(0);
+};
+
+/*!
+\ingroup PkgAnisotropicGeodesicSignature
+
+\brief Matches the clusters of two shapes by their signatures (paper section 5.2): the optimal
+assignment, the `min(n, m)` pairs `(i, j)` that use each cluster at most once and minimise the
+sum of `shape_cluster_signature_distance()`. The lists may have different lengths (partial
+matching: the extra clusters of the longer list stay unmatched).
+
+Solved exactly as a min-cost flow with Boost.Graph's
+`successive_shortest_path_nonnegative_weights()` on the bipartite graph of the clusters (not a
+greedy matching, which can miss the optimum), in `O(min(n, m) (n m) log(n + m))` time.
+
+\throws Invalid_input if an eigenvalue is not finite.
+*/
+template <class FT>
+Shape_cluster_matching<FT> match_shape_clusters(const std::vector<Shape_cluster_signature<FT>>& a,
+                                                const std::vector<Shape_cluster_signature<FT>>& b)
+{
+  Shape_cluster_matching<FT> m;
+  std::vector<std::vector<double>> cost(a.size(), std::vector<double>(b.size(), 0.0));
+  for(std::size_t i = 0; i < a.size(); ++i)
+    for(std::size_t j = 0; j < b.size(); ++j) cost[i][j] = CGAL::to_double(shape_cluster_signature_distance(a[i], b[j]));
+  const std::vector<int> match = internal::min_cost_assignment(cost, b.size());
+  std::vector<bool> used(b.size(), false);
+  for(std::size_t i = 0; i < a.size(); ++i) {
+    if(match[i] < 0) {
+      m.unmatched_first.push_back(int(i));
+      continue;
+    }
+    Shape_cluster_match<FT> p;
+    p.first = int(i);
+    p.second = match[i];
+    p.distance = shape_cluster_signature_distance(a[i], b[std::size_t(match[i])]);
+    p.similarity = FT(1) - p.distance;
+    used[std::size_t(match[i])] = true;
+    m.total_distance += p.distance;
+    m.similarity += p.similarity;
+    m.pairs.push_back(p);
+  }
+  for(std::size_t j = 0; j < b.size(); ++j)
+    if(!used[j]) m.unmatched_second.push_back(int(j));
+  if(!m.pairs.empty()) m.similarity /= FT(double(m.pairs.size()));
+  return m;
+}
+
+} // namespace Anisotropic_geodesic
+} // namespace CGAL
+
+#endif // CGAL_ANISOTROPIC_GEODESIC_SIGNATURE_MATCH_SHAPE_CLUSTERS_H

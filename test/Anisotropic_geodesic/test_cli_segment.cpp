@@ -1,0 +1,173 @@
+// Tests of `anisotropic_geodesic segment` and `match`, run as a user runs them: summary.json
+// checked against closed forms (surface areas) and against the invariances of the signatures,
+// thread-count independence, and the one-line errors.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#ifdef AG_CLI_EXECUTABLE
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+
+struct Cli_run
+{
+  int status;
+  std::string err;
+};
+
+Cli_run run_cli(const std::string& args)
+{
+  const fs::path err = fs::temp_directory_path() / ("ag_cli_seg_err_" + std::to_string(::getpid()) + ".txt");
+  const std::string cmd = std::string(AG_CLI_EXECUTABLE) + " " + args + " > /dev/null 2> " + err.string();
+  const int raw = std::system(cmd.c_str());
+  std::ifstream f(err);
+  std::stringstream s;
+  s << f.rdbuf();
+  fs::remove(err);
+  return Cli_run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, s.str()};
+}
+
+fs::path fresh_dir(const std::string& name)
+{
+  const fs::path d = fs::temp_directory_path() / ("ag_cli_seg_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+nlohmann::json read_json(const fs::path& p)
+{
+  std::ifstream f(p);
+  return nlohmann::json::parse(f);
+}
+
+// The segments of `level`.
+std::vector<nlohmann::json> level_segments(const nlohmann::json& j, int level)
+{
+  std::vector<nlohmann::json> s;
+  for(const auto& x : j["segments"])
+    if(x["level"].get<int>() == level) s.push_back(x);
+  return s;
+}
+
+} // namespace
+
+// The clusters partition the grid: node counts add up to the grid's nodes and areas to the
+// torus area 4 pi^2 R r. The node areas are the trapezoidal rule on a periodic grid, which is
+// spectrally accurate for the smooth torus: 1e-9 relative is rounding with margin.
+TEST(CliSegment, TorusClustersPartitionTheSurface)
+{
+  const fs::path out = fresh_dir("torus");
+  const Cli_run r = run_cli("segment --surface torus:2,1 --grid 64x32 --levels 2 --threads 1 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = read_json(out / "summary.json");
+  for(const char* key : {"domain", "grid", "metric", "segmentation", "segments", "files"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["segmentation"]["levels"].get<int>(), 2);
+  const double nodes = j["grid"]["nodes"].get<double>();
+  for(int level = 0; level < 2; ++level) {
+    const auto segs = level_segments(j, level);
+    ASSERT_FALSE(segs.empty());
+    double n = 0, area = 0;
+    for(const auto& s : segs) {
+      n += s["nodes"].get<double>();
+      area += s["area"].get<double>();
+      for(const char* key : {"label", "parent", "seed", "epsilon", "nodes", "area", "signature"})
+        EXPECT_TRUE(s.contains(key)) << key;
+      EXPECT_EQ(s["seed"]["point"].size(), 3u);
+      const auto& ev = s["signature"]["eigenvalues"];
+      ASSERT_EQ(ev.size(), 4u);
+      for(int k = 0; k < 3; ++k) EXPECT_GE(ev[k].get<double>(), ev[k + 1].get<double>());  // sorted, largest first
+      EXPECT_GE(ev[3].get<double>(), 0.0);
+    }
+    EXPECT_EQ(n, nodes) << "level " << level;
+    EXPECT_NEAR(area, 4 * pi * pi * 2 * 1, 1e-9 * 4 * pi * pi * 2) << "level " << level;
+  }
+  // Level 1 refines level 0: at least as many clusters, each with a parent of level 0.
+  EXPECT_GE(level_segments(j, 1).size(), level_segments(j, 0).size());
+  for(const auto& s : level_segments(j, 1)) {
+    EXPECT_GE(s["parent"].get<int>(), 0);
+    EXPECT_LT(s["parent"].get<std::size_t>(), level_segments(j, 0).size());
+  }
+  for(const auto& f : j["files"]) EXPECT_TRUE(fs::exists(out / f.get<std::string>())) << f;
+  fs::remove_all(out);
+}
+
+// The result is a pure function of the input: the same segments for 1 and 2 threads.
+TEST(CliSegment, SameSegmentsForAnyThreadCount)
+{
+  const fs::path a = fresh_dir("t1"), b = fresh_dir("t2");
+  const std::string common = "segment --surface compound-cylinder --grid 40x60 --levels 2 --out ";
+  ASSERT_EQ(run_cli(common + a.string() + " --threads 1").status, 0);
+  ASSERT_EQ(run_cli(common + b.string() + " --threads 2").status, 0);
+  EXPECT_EQ(read_json(a / "summary.json")["segments"], read_json(b / "summary.json")["segments"]);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+// Uniform scaling: with normalised differences and delta relative to the size, the torus (2, 1)
+// and the torus (4, 2) on the same grid have the same differences at every node, so the same
+// clusters and signatures (similarity 1 up to rounding, 1e-6 is generous); the face-like surface
+// is a different shape and must score lower.
+TEST(CliSegment, MatchFindsTheScaledCopy)
+{
+  const fs::path a = fresh_dir("ma"), b = fresh_dir("mb"), c = fresh_dir("mc"), m = fresh_dir("mm");
+  const std::string opts = " --grid 64x32 --delta-relative 0.5 --threads 1 --out ";
+  ASSERT_EQ(run_cli("segment --surface torus:2,1" + opts + a.string()).status, 0);
+  ASSERT_EQ(run_cli("segment --surface torus:4,2" + opts + b.string()).status, 0);
+  ASSERT_EQ(run_cli("segment --surface face --grid 50x50 --delta-relative 0.5 --threads 1 --out " + c.string()).status, 0);
+  const Cli_run r = run_cli("match --a " + a.string() + " --b " + b.string() + " --b " + c.string() + " --out " + m.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = read_json(m / "summary.json");
+  ASSERT_EQ(j["matches"].size(), 2u);
+  const auto& scaled = j["matches"][0];
+  EXPECT_EQ(scaled["pairs"].size(), j["a"]["clusters"].get<std::size_t>());
+  EXPECT_NEAR(scaled["similarity"].get<double>(), 1.0, 1e-6);
+  for(const auto& p : scaled["pairs"]) EXPECT_EQ(p["a"], p["b"]);  // cluster to cluster
+  EXPECT_LT(j["matches"][1]["similarity"].get<double>(), scaled["similarity"].get<double>() - 0.01);
+  for(const auto& f : j["files"]) EXPECT_TRUE(fs::exists(m / f.get<std::string>())) << f;
+  for(const auto& d : {a, b, c, m}) fs::remove_all(d);
+}
+
+TEST(CliSegment, BadArgumentsGiveOneLineErrors)
+{
+  const fs::path out = fresh_dir("bad");
+  auto expect_error = [&](const std::string& args, const std::string& what) {
+    const Cli_run r = run_cli(args);
+    EXPECT_EQ(r.status, 2) << args;
+    EXPECT_NE(r.err.find(what), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  };
+  expect_error("segment --surface torus --metric isotropic --out " + out.string(), "--metric");
+  expect_error("segment --surface torus --epsilon 1 --epsilon 2 --out " + out.string(), "must decrease");
+  expect_error("segment --surface torus --epsilon -1 --out " + out.string(), "--epsilon");
+  expect_error("segment --surface torus --fraction 1.5 --out " + out.string(), "--fraction");
+  expect_error("segment --surface torus --levels 0 --out " + out.string(), "number of levels 0");
+  expect_error("segment --out " + out.string(), "--surface");
+  expect_error("match --a /nonexistent/folder --b /nonexistent/other --out " + out.string(), "--a");
+  // A distance run has no segments.
+  const fs::path d = fresh_dir("dist");
+  ASSERT_EQ(run_cli("distance --surface torus --grid 20x10 --seed 0,0 --out " + d.string()).status, 0);
+  expect_error("match --a " + d.string() + " --b " + d.string() + " --out " + out.string(), "has no segments");
+  fs::remove_all(d);
+  fs::remove_all(out);
+}
+
+#else
+
+TEST(CliSegment, NotBuilt) { GTEST_SKIP() << "the command line is not built in this configuration"; }
+
+#endif
