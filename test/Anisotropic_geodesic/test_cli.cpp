@@ -1,6 +1,8 @@
 // Tests of the command line `anisotropic_geodesic`, run as a user runs it: exit status, the
 // one-line errors, and summary.json checked against the closed form of a constant tensor.
 
+#include "cli_test_support.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -21,37 +23,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Cli_run
-{
-  int status;
-  std::string err;
-};
-
-// Runs the program with `args`, capturing stderr.
-Cli_run run_cli(const std::string& args)
-{
-  const fs::path err = fs::temp_directory_path() / ("ag_cli_err_" + std::to_string(::getpid()) + ".txt");
-  const std::string cmd = std::string(AG_CLI_EXECUTABLE) + " " + args + " > /dev/null 2> " + err.string();
-  const int raw = std::system(cmd.c_str());
-  std::ifstream f(err);
-  std::stringstream s;
-  s << f.rdbuf();
-  fs::remove(err);
-  return Cli_run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, s.str()};
-}
-
-fs::path fresh_dir(const std::string& name)
-{
-  const fs::path d = fs::temp_directory_path() / ("ag_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
-
-nlohmann::json read_json(const fs::path& p)
-{
-  std::ifstream f(p);
-  return nlohmann::json::parse(f);
-}
+using ag_cli_test::Cli_run;
+using ag_cli_test::fresh_dir;
+using ag_cli_test::read_json;
+using ag_cli_test::run_cli;
 
 } // namespace
 

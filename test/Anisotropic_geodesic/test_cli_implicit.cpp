@@ -2,6 +2,8 @@
 // them: summary.json against the sphere's closed form, paths on the surface, one-line errors
 // with exit status 2, and the real skull volume.
 
+#include "cli_test_support.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -22,37 +24,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Cli_run
-{
-  int status;
-  std::string err;
-};
-
-// Runs the program with `args`, capturing stderr (helpers as in test_cli.cpp).
-Cli_run run_cli(const std::string& args)
-{
-  const fs::path err = fs::temp_directory_path() / ("ag_cli_implicit_err_" + std::to_string(::getpid()) + ".txt");
-  const std::string cmd = std::string(AG_CLI_EXECUTABLE) + " " + args + " > /dev/null 2> " + err.string();
-  const int raw = std::system(cmd.c_str());
-  std::ifstream f(err);
-  std::stringstream s;
-  s << f.rdbuf();
-  fs::remove(err);
-  return Cli_run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, s.str()};
-}
-
-fs::path fresh_dir(const std::string& name)
-{
-  const fs::path d = fs::temp_directory_path() / ("ag_cli_implicit_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
-
-nlohmann::json read_json(const fs::path& p)
-{
-  std::ifstream f(p);
-  return nlohmann::json::parse(f);
-}
+using ag_cli_test::Cli_run;
+using ag_cli_test::fresh_dir;
+using ag_cli_test::read_json;
+using ag_cli_test::run_cli;
 
 const double pi = 3.14159265358979323846;
 

@@ -10,6 +10,8 @@
 #include <CGAL/subdivision_method_3.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 
+#include "cli_test_support.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -31,36 +33,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Cli_run
-{
-  int status;
-  std::string err;
-};
-
-Cli_run run_cli(const std::string& args)
-{
-  const fs::path err = fs::temp_directory_path() / ("ag_cli_mesh_err_" + std::to_string(::getpid()) + ".txt");
-  const std::string cmd = std::string(AG_CLI_EXECUTABLE) + " " + args + " > /dev/null 2> " + err.string();
-  const int raw = std::system(cmd.c_str());
-  std::ifstream f(err);
-  std::stringstream s;
-  s << f.rdbuf();
-  fs::remove(err);
-  return Cli_run{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, s.str()};
-}
-
-fs::path fresh_dir(const std::string& name)
-{
-  const fs::path d = fs::temp_directory_path() / ("ag_cli_mesh_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
-
-nlohmann::json read_json(const fs::path& p)
-{
-  std::ifstream f(p);
-  return nlohmann::json::parse(f);
-}
+using ag_cli_test::Cli_run;
+using ag_cli_test::fresh_dir;
+using ag_cli_test::read_json;
+using ag_cli_test::run_cli;
 
 const double pi = 3.14159265358979323846;
 
