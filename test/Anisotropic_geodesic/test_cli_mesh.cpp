@@ -10,6 +10,9 @@
 #include <CGAL/subdivision_method_3.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 
+#include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Compound_cylinder.h>
+
 #include "cli_test_support.h"
 
 #include <gtest/gtest.h>
@@ -33,6 +36,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
+namespace AG = CGAL::Anisotropic_geodesic;
 using ag_cli_test::Cli_run;
 using ag_cli_test::fresh_dir;
 using ag_cli_test::read_json;
@@ -350,6 +354,93 @@ TEST(CliMesh, CactusLoadsAndSolves)
   EXPECT_EQ(j["unreached_vertices"].get<int>(), 0);
   EXPECT_TRUE(j["path"]["reached"].get<bool>()) << j["path"].dump();
   fs::remove_all(out);
+}
+
+
+// `segment --mesh` on the compound cylinder (radii 1 and 2, height 4, junction 1.5 <= z <= 2.5)
+// sampled as a mesh, and on its copy scaled by two. MDC splits it into the two cylinders at the
+// junction: one label below it and another above it, two rings (2 h) away. The clusters partition
+// the mesh: their nodes add up to the vertices and their areas to the mesh area summed here from
+// the triangles (barycentric cells sum exactly: 1e-9 is rounding). `match` pairs the copies
+// cluster to cluster with similarity 1: with delta relative to the size the normalised
+// differences do not change under scaling, so they agree up to rounding (1e-6 is generous).
+TEST(CliMesh, SegmentSplitsTheCompoundCylinderAndMatchesItsScaledCopy)
+{
+  typedef CGAL::Simple_cartesian<double> K;
+  const fs::path dir = fresh_dir("segment");
+  fs::create_directories(dir);
+  const AG::Compound_cylinder<AG::Anisotropic_geodesic_traits<K>> s(1, 2, 4);
+  const int nu = 48, nv = 41;
+  const double h = 4.0 / (nv - 1);
+  double area[2] = {0, 0};
+  for(int copy = 0; copy < 2; ++copy) {
+    const double scale = copy == 0 ? 1 : 2;
+    CGAL::Surface_mesh<K::Point_3> m;
+    std::vector<CGAL::Surface_mesh<K::Point_3>::Vertex_index> id;
+    for(int i = 0; i < nu; ++i)
+      for(int j = 0; j < nv; ++j) {
+        const auto S = s.jet(2 * pi * i / nu, h * j).S;
+        id.push_back(m.add_vertex(K::Point_3(scale * S[0], scale * S[1], scale * S[2])));
+      }
+    for(int i = 0; i < nu; ++i)
+      for(int j = 0; j + 1 < nv; ++j) {
+        const int i1 = (i + 1) % nu;
+        m.add_face(id[i * nv + j], id[i1 * nv + j], id[i1 * nv + j + 1]);
+        m.add_face(id[i * nv + j], id[i1 * nv + j + 1], id[i * nv + j + 1]);
+      }
+    for(auto f : m.faces()) {
+      const auto hf = m.halfedge(f);
+      area[copy] += std::sqrt(CGAL::squared_area(m.point(m.source(hf)), m.point(m.target(hf)),
+                                                 m.point(m.target(m.next(hf)))));
+    }
+    ASSERT_TRUE(CGAL::IO::write_OFF((dir / ("c" + std::to_string(copy) + ".off")).string(), m,
+                                    CGAL::parameters::stream_precision(17)));
+    const fs::path out = dir / ("s" + std::to_string(copy));
+    const Cli_run r = run_cli("segment --mesh " + (dir / ("c" + std::to_string(copy) + ".off")).string() +
+                              " --threads 1 --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = read_json(out / "summary.json");
+    ASSERT_EQ(j["segmentation"]["per_level"][0]["clusters"].get<int>(), 2) << j["segmentation"].dump();
+    double nodes = 0, a = 0;
+    for(const auto& sg : j["segments"]) {
+      nodes += sg["nodes"].get<double>();
+      a += sg["area"].get<double>();
+      EXPECT_EQ(sg["seed"]["at"].get<std::string>(), "v:" + std::to_string(sg["seed"]["vertex"].get<int>()));
+    }
+    EXPECT_EQ(nodes, double(nu * nv));
+    EXPECT_NEAR(a, area[copy], 1e-9 * area[copy]);
+    for(const auto& f : j["files"]) EXPECT_TRUE(fs::exists(out / f.get<std::string>())) << f;
+
+    CGAL::Surface_mesh<K::Point_3> ply;
+    std::ifstream in(out / "segments.ply", std::ios::binary);
+    ASSERT_TRUE(CGAL::IO::read_PLY(in, ply));
+    const auto label = ply.property_map<CGAL::Surface_mesh<K::Point_3>::Vertex_index, int>("v:label");
+    ASSERT_TRUE(label.second) << "segments.ply has no vertex property 'label'";
+    int below = -1, above = -1;
+    for(auto v : ply.vertices()) {
+      const double z = ply.point(v).z() / scale;
+      const int l = label.first[v];
+      if(z < CGAL::to_double(s.junction_begin()) - 2 * h) {
+        if(below < 0) below = l;
+        EXPECT_EQ(l, below) << "z = " << z;
+      } else if(z > CGAL::to_double(s.junction_end()) + 2 * h) {
+        if(above < 0) above = l;
+        EXPECT_EQ(l, above) << "z = " << z;
+      }
+    }
+    EXPECT_GE(below, 0);
+    EXPECT_GE(above, 0);
+    EXPECT_NE(below, above);
+  }
+  const Cli_run r = run_cli("match --a " + (dir / "s0").string() + " --b " + (dir / "s1").string() + " --out " +
+                            (dir / "m").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = read_json(dir / "m" / "summary.json");
+  ASSERT_EQ(j["matches"].size(), 1u);
+  EXPECT_EQ(j["matches"][0]["pairs"].size(), 2u);
+  for(const auto& p : j["matches"][0]["pairs"]) EXPECT_EQ(p["a"], p["b"]);
+  EXPECT_NEAR(j["matches"][0]["similarity"].get<double>(), 1.0, 1e-6);
+  fs::remove_all(dir);
 }
 
 #else

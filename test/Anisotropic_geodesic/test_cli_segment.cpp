@@ -133,6 +133,10 @@ TEST(CliSegment, BadArgumentsGiveOneLineErrors)
   expect_error("segment --surface torus --fraction 1.5 --out " + out.string(), "--fraction");
   expect_error("segment --surface torus --levels 0 --out " + out.string(), "number of levels 0");
   expect_error("segment --out " + out.string(), "--surface");
+  expect_error("segment --mesh /nonexistent/mesh.off --out " + out.string(), "--mesh");
+  expect_error("segment --mesh /nonexistent/mesh.off --metric isotropic --out " + out.string(), "--metric");
+  expect_error("segment --mesh /nonexistent/mesh.off --surface torus --out " + out.string(), "exclude each other");
+  expect_error("segment --surface torus --subdivide 1 --out " + out.string(), "--subdivide");
   expect_error("match --a /nonexistent/folder --b /nonexistent/other --out " + out.string(), "--a");
   // A distance run has no segments.
   const fs::path d = fresh_dir("dist");

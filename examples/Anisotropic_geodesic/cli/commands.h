@@ -26,7 +26,7 @@ struct Invocation
 int run_distance(const Invocation& in);
 int run_path(const Invocation& in);
 int run_curvature(const Invocation& in);
-/// `segment`: multi-level local shape clusters with their signatures on a parametric surface.
+/// `segment`: multi-level local shape clusters with their signatures on a parametric surface or a mesh.
 int run_segment(const Invocation& in);
 /// `match`: the clusters of one segmented shape against those of others, by signature.
 int run_match(const Invocation& in);

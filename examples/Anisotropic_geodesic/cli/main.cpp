@@ -31,7 +31,7 @@ const Command commands[] = {
   {"distance", "distance field from seeds on a plane, a box or a parametric surface", ag_cli::run_distance},
   {"path", "optimal anisotropic paths from targets back to the seeds on a parametric surface", ag_cli::run_path},
   {"curvature", "exact curvature, MC and MDC tensors of a parametric surface at a point (JSON)", ag_cli::run_curvature},
-  {"segment", "local shape clusters, Voronoi labels and cluster signatures on a parametric surface", ag_cli::run_segment},
+  {"segment", "local shape clusters, Voronoi labels and cluster signatures on a parametric surface or a mesh", ag_cli::run_segment},
   {"match", "match the clusters of segmented shapes by their signatures (optimal assignment)", ag_cli::run_match},
   {"demo", "run the built-in gallery of cases into a folder with an index.html", ag_cli::run_demo},
 };

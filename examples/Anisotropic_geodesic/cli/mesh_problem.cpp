@@ -4,27 +4,20 @@
 // Author(s): The Anisotropic_geodesic developers
 
 #include "mesh_problem.h"
+#include "mesh_domain.h"
 
 #include "cli_error.h"
 #include "parse_arguments.h"
 #include "solver_output.h"
 #include "surface_picture.h"
 
-#include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_domain.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_ply.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_vtk_polyline.h>
-#include <CGAL/Anisotropic_geodesic/Metric/Mesh_curvature_tensor.h>
-#include <CGAL/Anisotropic_geodesic/Metric/Mesh_difference_curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path_on_mesh.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
-#include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/subdivision_method_3.h>
 
@@ -41,28 +34,13 @@
 
 namespace ag_cli {
 
-namespace AG = CGAL::Anisotropic_geodesic;
-namespace PMP = CGAL::Polygon_mesh_processing;
-
 typedef Surface_traits::Point_3 Point;
-typedef AG::Triangle_mesh_domain<Cli_mesh> Domain;
+typedef Cli_mesh_domain Domain;
 typedef Domain::Coordinates P3;
 typedef AG::Distance_field<Domain> Field;
 typedef AG::Isotropic_mesh_metric<Domain::Traits> Iso_metric;
 typedef AG::Mesh_curvature_tensor_metric<Domain> MC_metric;
 typedef AG::Mesh_difference_curvature_tensor_metric<Domain> MDC_metric;
-typedef CGAL::AABB_face_graph_triangle_primitive<Cli_mesh> Primitive;
-typedef CGAL::AABB_tree<CGAL::AABB_traits<Domain::Mesh_kernel, Primitive>> Tree;
-
-struct Loaded_mesh::Impl
-{
-  explicit Impl(const Cli_mesh& m) : domain(m) { PMP::build_AABB_tree(m, tree); }
-  Domain domain;
-  Tree tree;
-  /// Components (face count per component id), for the summary.
-  std::size_t components = 0;
-  std::size_t border_edges = 0;
-};
 
 namespace {
 
@@ -254,8 +232,6 @@ Mesh_location Loaded_mesh::locate(const std::string& option, const Mesh_point_sp
 
 namespace {
 
-Cli_mesh::Vertex_index vertex_of(std::size_t i) { return Cli_mesh::Vertex_index(static_cast<Cli_mesh::size_type>(i)); }
-
 struct Traced_path
 {
   std::vector<P3> points;
@@ -271,11 +247,6 @@ struct Solved
   double seconds = 0;        // metric preparation and solve
   double path_seconds = 0;
 };
-
-double effective_delta(const Mesh_metric_spec& m, double diagonal)
-{
-  return m.delta ? *m.delta : m.delta_relative / diagonal;
-}
 
 // The curvatures of one jet-fitting neighbourhood, computed once for all metrics that use it.
 class Curvature_cache
@@ -440,33 +411,13 @@ Json probes_json(const Domain& d, const Field& f, const Mesh_problem& p, const s
   return out;
 }
 
-// The axis `up` drawn upwards: a cyclic permutation of the coordinates (a rotation) that takes
-// it to z, where the renderer's camera has its vertical.
-Vec3 view_point(const P3& x, int up)
-{
-  if(up == 0) return Vec3{x[1], x[2], x[0]};
-  if(up == 1) return Vec3{x[2], x[0], x[1]};
-  return Vec3{x[0], x[1], x[2]};
-}
-
 Surface_panel mesh_panel(const Mesh_problem& p, const Domain& d, const Solved& s,
                          const std::vector<Mesh_location>& seeds, const std::vector<Mesh_location>& targets)
 {
   const Cli_mesh& m = d.mesh();
-  Surface_panel panel;
-  panel.vertices.reserve(m.number_of_vertices());
+  Surface_panel panel = mesh_panel_geometry(m, p.up_axis);
   panel.value.reserve(m.number_of_vertices());
-  for(auto v : m.vertices()) {
-    const Point& x = m.point(v);
-    panel.vertices.push_back(view_point(P3(x.x(), x.y(), x.z()), p.up_axis));
-    panel.value.push_back(s.field->value(d.node(v)));
-  }
-  for(auto f : m.faces()) {
-    std::array<int, 3> t;
-    int k = 0;
-    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) t[k++] = int(std::size_t(v));
-    panel.triangles.push_back(t);
-  }
+  for(auto v : m.vertices()) panel.value.push_back(s.field->value(d.node(v)));
   for(const auto& l : seeds) panel.marks.push_back(view_point(to_p3(l.point), p.up_axis));
   for(const auto& l : targets) panel.marks.push_back(view_point(to_p3(l.point), p.up_axis));
   for(const auto& tp : s.paths) {

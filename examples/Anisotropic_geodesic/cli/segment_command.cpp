@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "segment_command.h"
 #include "common_options.h"
+#include "mesh_command.h"
 #include "parse_arguments.h"
 #include "solver_output.h"
 #include "surface_model.h"
@@ -50,12 +51,12 @@ po::options_description segment_options()
   po::options_description d("Segmentation");
   d.add_options()
     ("help,h", "print this help and exit")
-    ("surface", po::value<std::string>(), "the parametric surface NAME[:values] (see below)")
+    ("surface", po::value<std::string>(), "the parametric surface NAME[:values] (see below), or --mesh FILE")
     ("metric", po::value<std::string>(), "difference[:p=..,delta_dc=..,mode=..] (MDC, default; seeds by g1 g2) or "
                                          "curvature[:p=..] (MC; seeds by |K|)")
     ("delta", po::value<std::string>(), "delta of s = 1/(delta + |k|), absolute (default 0.1)")
     ("delta-relative", po::value<std::string>(), "delta relative to the bounding-box diagonal")
-    ("grid", po::value<std::string>(), "nodes along u and v, NUxNV (default 200x200)")
+    ("grid", po::value<std::string>(), "--surface: nodes along u and v, NUxNV (default 200x200)")
     ("levels", po::value<std::string>(), "number of levels with the default radius (default 1)")
     ("epsilon", po::value<std::vector<std::string>>(), "the radius of a level, repeatable, decreasing "
                                                         "(overrides --levels)")
@@ -66,16 +67,59 @@ po::options_description segment_options()
                                            "the paper's half)")
     ("threads", po::value<std::string>(), "solver threads (0: every core, default); the result does not depend on it")
     ("tolerance", po::value<std::string>(), "the solver's convergence tolerance")
-    ("verbose", "progress on stderr")
+    ("verbose", po::bool_switch(), "progress on stderr")
     ("title", po::value<std::string>(), "caption of the pictures")
     ("out", po::value<std::string>(), "output directory");
+  d.add(mesh_options());
   return d;
+}
+
+// --levels, --epsilon, --radius, --fraction, for every domain.
+AG::Shape_cluster_options<double> read_cluster_options(const po::variables_map& vm)
+{
+  AG::Shape_cluster_options<double> o;
+  if(vm.count("levels")) o.number_of_levels = parse_count("levels", vm["levels"].as<std::string>());
+  for(const std::string& e : repeated_option(vm, "epsilon")) {
+    const double v = parse_number("epsilon", e);
+    if(!(v > 0)) throw Usage_error(bad_argument("epsilon", e, "a radius must be positive"));
+    if(!o.epsilons.empty() && !(v < o.epsilons.back()))
+      throw Usage_error(bad_argument("epsilon", e, "the radii of the levels must decrease"));
+    o.epsilons.push_back(v);
+  }
+  if(vm.count("radius")) {
+    const std::string r = vm["radius"].as<std::string>();
+    if(r == "per-seed") o.radius = AG::Shape_cluster_radius::per_seed;
+    else if(r == "global") o.radius = AG::Shape_cluster_radius::global;
+    else throw Usage_error(bad_argument("radius", r, "per-seed or global"));
+  }
+  if(vm.count("fraction")) {
+    const std::string f = vm["fraction"].as<std::string>();
+    o.fraction = parse_number("fraction", f);
+    if(!(o.fraction > 0 && o.fraction <= 1))
+      throw Usage_error(bad_argument("fraction", f, "the fraction must lie in (0, 1]"));
+  }
+  return o;
+}
+
+Solver_settings read_segment_solver(const po::variables_map& vm)
+{
+  Solver_settings s;
+  if(vm.count("threads")) s.threads = parse_count("threads", vm["threads"].as<std::string>());
+  if(vm.count("tolerance")) s.tolerance = parse_number("tolerance", vm["tolerance"].as<std::string>());
+  s.verbose = vm["verbose"].as<bool>();
+  return s;
+}
+
+std::optional<std::string> text_option(const po::variables_map& vm, const char* name)
+{
+  if(!vm.count(name)) return std::nullopt;
+  return vm[name].as<std::string>();
 }
 
 Segment_problem read_segment_problem(const po::variables_map& vm)
 {
-  const std::string spec =
-    required_option(vm, "surface", "segmentation runs on a parametric surface, for instance --surface torus:2,1");
+  const std::string spec = required_option(
+    vm, "surface", "segmentation runs on a parametric surface or a mesh, for instance --surface torus:2,1 or --mesh FILE");
   Segment_problem p(make_surface("surface", spec));
   p.surface_spec = spec;
   if(vm.count("grid")) {
@@ -84,38 +128,31 @@ Segment_problem read_segment_problem(const po::variables_map& vm)
       throw Usage_error(bad_argument("grid", vm["grid"].as<std::string>(), "a surface takes a 2D grid NUxNV"));
     p.grid = {n[0], n[1]};
   }
-  auto text = [&](const char* name) -> std::optional<std::string> {
-    if(!vm.count(name)) return std::nullopt;
-    return vm[name].as<std::string>();
-  };
-  p.metric = parse_surface_metric(vm.count("metric") ? vm["metric"].as<std::string>() : "difference", text("delta"),
-                                  text("delta-relative"));
+  for(const char* o : {"mesh", "subdivide", "view", "up"})
+    if(vm.count(o)) throw Usage_error(std::string("--") + o + " applies to --mesh only");
+  p.metric = parse_surface_metric(vm.count("metric") ? vm["metric"].as<std::string>() : "difference",
+                                  text_option(vm, "delta"), text_option(vm, "delta-relative"));
   if(p.metric.type == "isotropic")
     throw Usage_error(bad_argument("metric", p.metric.text, "segmentation takes difference or curvature: the seeds "
                                                             "are ordered by curvature"));
-  if(vm.count("levels")) p.options.number_of_levels = parse_count("levels", vm["levels"].as<std::string>());
-  for(const std::string& e : repeated_option(vm, "epsilon")) {
-    const double v = parse_number("epsilon", e);
-    if(!(v > 0)) throw Usage_error(bad_argument("epsilon", e, "a radius must be positive"));
-    if(!p.options.epsilons.empty() && !(v < p.options.epsilons.back()))
-      throw Usage_error(bad_argument("epsilon", e, "the radii of the levels must decrease"));
-    p.options.epsilons.push_back(v);
-  }
-  if(vm.count("radius")) {
-    const std::string r = vm["radius"].as<std::string>();
-    if(r == "per-seed") p.options.radius = AG::Shape_cluster_radius::per_seed;
-    else if(r == "global") p.options.radius = AG::Shape_cluster_radius::global;
-    else throw Usage_error(bad_argument("radius", r, "per-seed or global"));
-  }
-  if(vm.count("fraction")) {
-    const std::string f = vm["fraction"].as<std::string>();
-    p.options.fraction = parse_number("fraction", f);
-    if(!(p.options.fraction > 0 && p.options.fraction <= 1))
-      throw Usage_error(bad_argument("fraction", f, "the fraction must lie in (0, 1]"));
-  }
-  if(vm.count("threads")) p.solver.threads = parse_count("threads", vm["threads"].as<std::string>());
-  if(vm.count("tolerance")) p.solver.tolerance = parse_number("tolerance", vm["tolerance"].as<std::string>());
-  p.solver.verbose = vm.count("verbose") > 0;
+  p.options = read_cluster_options(vm);
+  p.solver = read_segment_solver(vm);
+  return p;
+}
+
+Mesh_segment_problem read_mesh_segment_problem(const po::variables_map& vm)
+{
+  if(vm.count("surface")) throw Usage_error("--surface and --mesh exclude each other: give one domain");
+  Mesh_segment_problem p;
+  p.mesh = read_mesh_problem(vm);
+  // The default metric of a segmentation is MDC (read_mesh_problem's is MC).
+  p.mesh.metric = parse_mesh_metric(vm.count("metric") ? vm["metric"].as<std::string>() : "difference",
+                                    text_option(vm, "delta"), text_option(vm, "delta-relative"));
+  if(p.mesh.metric.type == "isotropic")
+    throw Usage_error(bad_argument("metric", p.mesh.metric.text, "segmentation takes difference or curvature: the "
+                                                                 "seeds are ordered by curvature"));
+  p.options = read_cluster_options(vm);
+  p.mesh.solver = read_segment_solver(vm);
   return p;
 }
 
@@ -129,6 +166,32 @@ Json statistics_json(const AG::Shape_cluster_statistics& s)
   return {{"solves", s.solves}, {"node_updates", s.node_updates}, {"node_visits", s.node_visits},
           {"seconds", s.seconds}};
 }
+
+} // namespace
+
+Json segmentation_json(int levels, const AG::Shape_cluster_options<double>& options, const std::string& key_name,
+                       const std::string& mode, const AG::Shape_cluster_statistics& statistics, Json per_level)
+{
+  Json eps = Json::array();
+  for(double e : options.epsilons) eps.push_back(e);
+  return {{"levels", levels},
+          {"epsilons", eps},
+          {"radius", radius_name(options.radius)},
+          {"fraction", options.fraction},
+          {"seed_order", key_name},
+          {"signature", "eigenvalues of the area-weighted centred covariance of (l1+, l1-, l2+, l2-), MDC " + mode},
+          {"statistics", statistics_json(statistics)},
+          {"per_level", std::move(per_level)}};
+}
+
+std::string level_title(const std::string& title, int level, std::size_t clusters)
+{
+  std::ostringstream s;
+  s << (title.empty() ? "" : title + ", ") << "level " << level << ": " << clusters << " clusters";
+  return s.str();
+}
+
+namespace {
 
 template <class Metric>
 AG::Shape_clusters<Surface_grid> run_segmentation(const Segment_problem& p, const Surface_grid& grid,
@@ -184,21 +247,9 @@ Json segment_surface(const Segment_problem& p, const Output_target& out)
       const std::array<double, 2> uv{{x[0], x[1]}};
       const Eigen::Vector3d q = point_of(p.surface, uv[0], uv[1]);
       panel.marks.push_back(Vec3{q[0], q[1], q[2]});
-      const auto& sg = signatures[c];
-      segments.push_back({{"level", level},
-                          {"label", cs[c].label},
-                          {"parent", cs[c].parent},
-                          {"seed", at_json(p.surface, uv)},
-                          {"epsilon", cs[c].epsilon},
-                          {"nodes", cs[c].number_of_nodes},
-                          {"area", sg.area},
-                          {"signature",
-                           {{"eigenvalues", {sg.eigenvalues[0], sg.eigenvalues[1], sg.eigenvalues[2], sg.eigenvalues[3]}},
-                            {"mean", {sg.mean[0], sg.mean[1], sg.mean[2], sg.mean[3]}}}}});
+      segments.push_back(segment_json(level, cs[c], at_json(p.surface, uv), signatures[c]));
     }
-    std::ostringstream title;
-    title << (out.title.empty() ? "" : out.title + ", ") << "level " << level << ": " << cs.size() << " clusters";
-    panel.title = title.str();
+    panel.title = level_title(out.title, level, cs.size());
     panels.push_back(std::move(panel));
   }
 
@@ -240,17 +291,8 @@ Json segment_surface(const Segment_problem& p, const Output_target& out)
                  {"bounding_box_diagonal", diagonal}};
   j["grid"] = grid_json(grid);
   j["metric"] = metric_json(p.metric, delta, diagonal);
-  Json eps = Json::array();
-  for(double e : p.options.epsilons) eps.push_back(e);
-  j["segmentation"] = {{"levels", clusters.number_of_levels()},
-                       {"epsilons", eps},
-                       {"radius", radius_name(p.options.radius)},
-                       {"fraction", p.options.fraction},
-                       {"seed_order", key_name},
-                       {"signature", "eigenvalues of the area-weighted centred covariance of (l1+, l1-, l2+, l2-), "
-                                     "MDC " + p.metric.mode},
-                       {"statistics", statistics_json(clusters.statistics())},
-                       {"per_level", levels}};
+  j["segmentation"] = segmentation_json(clusters.number_of_levels(), p.options, key_name, p.metric.mode,
+                                       clusters.statistics(), levels);
   const auto& st = clusters.statistics();
   j["solver"] = {{"solves", st.solves}, {"node_updates", st.node_updates}, {"threads", p.solver.threads},
                  {"seconds", segment_seconds}};
@@ -299,14 +341,37 @@ Demo_case segment_case(const std::string& name, const std::string& group, const 
 
 std::vector<Demo_case> segment_demo_cases(const Solver_settings& common)
 {
-  const std::string seg = "Shape clusters (MDC, two levels): seeds in increasing g1 g2, waves to epsilon, "
-                          "generalised Voronoi labels (paper Fig. 3, 8)";
+  const std::string seg = "Shape clusters (MDC): seeds in increasing g1 g2, waves to epsilon, generalised Voronoi "
+                          "labels (paper Fig. 3, 6, 8)";
   const std::string sig = "Signatures and matching: the torus, its copy scaled by two, the face (paper Fig. 7)";
   std::vector<Demo_case> cases;
   cases.push_back(segment_case("segment_compound_cylinder", seg, "compound-cylinder:1,2,4", {80, 121}, 2, common));
   cases.push_back(segment_case("segment_face", seg, "face", {100, 100}, 2, common));
   cases.push_back(segment_case("segment_torus", sig, "torus:2,1", {128, 64}, 1, common));
   cases.push_back(segment_case("segment_torus_scaled", sig, "torus:4,2", {128, 64}, 1, common));
+  // The native mesh domain (paper Fig. 6 segments the cactus through a geometry image): CGAL's
+  // cactus, Loop-subdivided once (2.5k vertices), MDC over the 1-ring, one level.
+  const std::string cactus = find_data("meshes/cactus.off");
+  if(cactus.empty()) {
+    std::cout << "demo: segment_cactus skipped: data/cache/meshes/cactus.off is missing; run scripts/fetch_data.sh\n";
+  } else {
+    Mesh_segment_problem p;
+    p.mesh.file = cactus;
+    p.mesh.subdivisions = 1;
+    p.mesh.metric = parse_mesh_metric("difference", std::nullopt, std::nullopt);
+    p.mesh.up_axis = 1;
+    p.mesh.azimuth = 0;
+    p.mesh.elevation = 10;
+    p.mesh.solver.threads = common.threads;
+    p.mesh.solver.verbose = common.verbose;
+    auto caption = [](const Json& s) {
+      return std::to_string(s["segmentation"]["per_level"][0]["clusters"].get<int>()) + " clusters on " +
+             std::to_string(s["domain"]["vertices"].get<int>()) + " vertices (" +
+             std::to_string(s["segmentation"]["statistics"]["solves"].get<int>()) + " solves, " +
+             format3(s["timings"]["segment_seconds"].get<double>()) + " s)";
+    };
+    cases.push_back({"segment_cactus", seg, [p](const Output_target& out) { return segment_mesh(p, out); }, caption});
+  }
   Demo_case m;
   m.name = "match";
   m.group = sig;
@@ -331,26 +396,40 @@ int run_segment(const Invocation& in)
 {
   const po::variables_map vm = parse_options(in.args, segment_options());
   if(vm.count("help")) {
-    std::cout << "usage: anisotropic_geodesic segment --surface NAME[:values] [--metric difference|curvature]\n"
-                 "                                    [--levels N | --epsilon E ...] [--grid NUxNV] --out DIR\n\n"
-                 "Segments the surface into local shape clusters (paper section 5.1): seeds in increasing order of\n"
-                 "the curvature key, each seed's wave stops at the radius epsilon and covers its nodes, then one\n"
+    std::cout << "usage: anisotropic_geodesic segment --surface NAME[:values] [--grid NUxNV] [--metric difference|curvature]\n"
+                 "                                    [--levels N | --epsilon E ...] --out DIR\n"
+                 "       anisotropic_geodesic segment --mesh FILE [--subdivide N] [--metric difference|curvature]\n"
+                 "                                    [--levels N | --epsilon E ...] --out DIR\n\n"
+                 "Segments the surface or the mesh into local shape clusters (paper section 5.1): seeds in\n"
+                 "increasing order of the curvature key, each seed's wave stops at the radius epsilon and covers its nodes, then one\n"
                  "multi-source solve gives the generalised Voronoi labels; further levels refine every cluster.\n"
                  "Every cluster gets its signature (the sorted eigenvalues of the covariance of the transported\n"
                  "curvature differences, section 5.2). Writes DIR/summary.json (segments: label, seed, nodes,\n"
                  "area, signature), DIR/segments.png (one panel per level) and DIR/segments.ply (labels).\n\n"
-              << segment_options() << "\nsurfaces:\n" << surface_help() << "\nexample:\n"
-              << "  anisotropic_geodesic segment --surface compound-cylinder --metric difference --out out_seg\n";
+              << segment_options() << "\nsurfaces:\n" << surface_help() << "\nmeshes:\n" << mesh_help()
+              << "\nexamples:\n"
+              << "  anisotropic_geodesic segment --surface compound-cylinder --metric difference --out out_seg\n"
+              << "  anisotropic_geodesic segment --mesh data/cache/meshes/cactus.off --subdivide 2 --out out_seg_mesh\n";
     return 0;
   }
-  const Segment_problem p = read_segment_problem(vm);
   Output_target out;
   out.directory = required_option(vm, "out", "give the output directory, for instance --out result");
   out.command_line = in.command_line;
   if(vm.count("title")) out.title = vm["title"].as<std::string>();
-  const Json s = segment_surface(p, out);
-  std::cout << "segment: " << p.surface_spec << ", metric " << p.metric.text << ", "
-            << s["segmentation"]["levels"] << " level(s):";
+  Json s;
+  std::string what, metric;
+  if(has_mesh_domain(vm)) {
+    const Mesh_segment_problem p = read_mesh_segment_problem(vm);
+    s = segment_mesh(p, out);
+    what = p.mesh.file;
+    metric = p.mesh.metric.text;
+  } else {
+    const Segment_problem p = read_segment_problem(vm);
+    s = segment_surface(p, out);
+    what = p.surface_spec;
+    metric = p.metric.text;
+  }
+  std::cout << "segment: " << what << ", metric " << metric << ", " << s["segmentation"]["levels"] << " level(s):";
   for(const auto& l : s["segmentation"]["per_level"]) std::cout << " " << l["clusters"];
   std::cout << " clusters, " << s["segmentation"]["statistics"]["solves"] << " solves, "
             << s["timings"]["segment_seconds"].get<double>() << " s\n";

@@ -9,12 +9,14 @@
 #define AG_CLI_SEGMENT_COMMAND_H
 
 #include "demo_case.h"
+#include "mesh_problem.h"
 #include "output.h"
 #include "plane_problem.h"
 #include "surface_model.h"
 #include "surface_problem.h"
 
 #include <CGAL/Anisotropic_geodesic/Segmentation/segment_into_shape_clusters.h>
+#include <CGAL/Anisotropic_geodesic/Signature/shape_cluster_signature.h>
 
 #include <array>
 #include <string>
@@ -38,6 +40,14 @@ struct Segment_problem
   Solver_settings solver;
 };
 
+/// A segmentation of a triangle mesh (`segment --mesh FILE`): the mesh, metric (difference or
+/// curvature) and view of `mesh`, and the levels.
+struct Mesh_segment_problem
+{
+  Mesh_problem mesh;
+  CGAL::Anisotropic_geodesic::Shape_cluster_options<double> options;
+};
+
 /*!
 Segments `p.surface` and writes into `out.directory`: summary.json (`segmentation` with the
 statistics and the clusters per level, `segments` [{level, label, parent, seed {at, point},
@@ -45,6 +55,38 @@ epsilon, nodes, area, signature {eigenvalues, mean}}]), segments.png (one panel 
 clusters in distinct colours, seeds as dots) and segments.ply (the finest labels per vertex).
 */
 Json segment_surface(const Segment_problem& p, const Output_target& out);
+
+/*!
+Segments the mesh of `p` and writes the same files as `segment_surface()` (summary.json with
+`segmentation` and `segments`, the seeds as vertices; segments.png; segments.ply with the labels
+on the mesh), so that `match` compares mesh and surface segmentations alike.
+*/
+Json segment_mesh(const Mesh_segment_problem& p, const Output_target& out);
+
+/// The `segments` entry of cluster `c` of `level` with its seed (`seed`: at, point, ...) and
+/// its signature, as `match` reads it.
+template <class Cluster, class FT>
+Json segment_json(int level, const Cluster& c, Json seed, const CGAL::Anisotropic_geodesic::Shape_cluster_signature<FT>& sg)
+{
+  return {{"level", level},
+          {"label", c.label},
+          {"parent", c.parent},
+          {"seed", std::move(seed)},
+          {"epsilon", c.epsilon},
+          {"nodes", c.number_of_nodes},
+          {"area", sg.area},
+          {"signature",
+           {{"eigenvalues", {sg.eigenvalues[0], sg.eigenvalues[1], sg.eigenvalues[2], sg.eigenvalues[3]}},
+            {"mean", {sg.mean[0], sg.mean[1], sg.mean[2], sg.mean[3]}}}}};
+}
+
+/// The `segmentation` entry of summary.json (levels, radii, seed order, statistics, `per_level`).
+Json segmentation_json(int levels, const CGAL::Anisotropic_geodesic::Shape_cluster_options<double>& options,
+                       const std::string& key_name, const std::string& mode,
+                       const CGAL::Anisotropic_geodesic::Shape_cluster_statistics& statistics, Json per_level);
+
+/// The caption of a level's panel.
+std::string level_title(const std::string& title, int level, std::size_t clusters);
 
 /*!
 Matches the clusters (at `level`, -1: each shape's finest) of the segmented shape `a` with those
