@@ -25,6 +25,7 @@
 #include <CGAL/property_map.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross()
 
 #include <boost/graph/graph_traits.hpp>
 
@@ -116,8 +117,11 @@ public:
 
   /// The index of no node.
   static constexpr Node_index null_node = (std::numeric_limits<Node_index>::max)();
-  /// The number of slots per block.
-  static constexpr std::size_t block_size = 64;
+  /// The number of slots per block. Measured on CGAL's cactus Loop-subdivided to 158k vertices
+  /// (isotropic solve, 2 threads): blocks of 64 vertices take 116 ms and 730k updates, of 256
+  /// vertices 78 ms and 639k updates (fewer messages between blocks, fewer block visits), of 512
+  /// about the same as 256 with half the blocks to share among threads.
+  static constexpr std::size_t block_size = 256;
   /// The largest ring this class stores (the positions of `Ring_triangle` are bytes).
   static constexpr std::size_t max_ring_size = 255;
 

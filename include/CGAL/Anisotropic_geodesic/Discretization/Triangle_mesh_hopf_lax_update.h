@@ -205,7 +205,7 @@ public:
   {
     const Node_index* r = d_->ring(n);
     const int rs = int(d_->ring_size(n));
-    std::copy(r, r + rs, out);
+    for(int i = 0; i < rs; ++i) out[i] = r[i];  // (std::copy of a runtime length calls memmove: 6% of a solve)
     return rs;
   }
 
