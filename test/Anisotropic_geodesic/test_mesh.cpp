@@ -8,7 +8,8 @@
 //  (a) isotropic distances against CGAL's exact Surface_mesh_shortest_path, side by side with
 //      CGAL's Heat_method_3, on an icosphere, a torus grid mesh and (if present) cactus.off;
 //  (b) the sphere with the curvature metric MC: closed form R * angle * sqrt(delta + 1/R)
-//      (reference_cases.json, closed_form_distances.sphere), observed order over 3 levels;
+//      (reference_cases.json, closed_form_distances.sphere), observed order over 3 levels; the
+//      torus with MC against the parametric solver on a fine grid, observed order;
 //  (c) bad meshes rejected with the element named; two components;
 //  (d) the same values for Sequential_tag and Parallel_tag;
 //  (e) paths traced face to face: straight on a plane (isotropic), the helix on a cylinder (MC)
@@ -28,6 +29,8 @@
 #include <CGAL/Anisotropic_geodesic/Domain/Geometry_image_surface.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Height_field_surface.h>
 #include <CGAL/Anisotropic_geodesic/Geometry/Parametric_geometry.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Parameter_grid.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Parametric_surfaces.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
@@ -318,6 +321,65 @@ TYPED_TEST(Mesh_test, SphereCurvatureMetricConvergesToClosedForm)
   // pairs to vertices, and the finest level must be within 2% (about 100 vertices per unit angle).
   EXPECT_GT(order1, 0.5);
   EXPECT_GT(order2, 0.5);
+  EXPECT_LT(errors[2], 0.02);
+}
+
+// The torus (R = 2, r = 1) with MC (delta = 0.1): the mesh solver against the parametric solver
+// (exact curvatures, parameter-domain tensor, 16-neighbour stencil) on a 768 x 384 grid whose
+// nodes include every mesh vertex. The two discretize the same metric (parameterization
+// invariance, paper section 4.1), so their difference is the mesh scheme's error plus the fine
+// grid's (about 0.1%, a sixteenth of the coarsest mesh's spacing). Targets on the outer and inner
+// equators and on the top circle.
+TYPED_TEST(Mesh_test, TorusCurvatureMetricApproachesTheParametricSolver)
+{
+  typedef TypeParam K;
+  typedef AG::Anisotropic_geodesic_traits<K> Traits;
+  typedef AG::Triangle_mesh_domain<Mesh<K>> Domain;
+  typedef AG::Torus<Traits> Surface;
+  typedef AG::Regular_grid<Traits, 2> Grid;
+  const double R = 2, r = 1, delta = 0.1;
+  const Surface surface(R, r);
+  const Grid grid = AG::make_parameter_grid(surface, 768, 384);
+  const AG::Curvature_tensor_metric<Surface> pmc(surface, delta);
+  AG::Fast_iterative_method<Grid, AG::Curvature_tensor_metric<Surface>, CGAL::Parallel_if_available_tag> pfim(grid, pmc);
+  pfim.add_source_node(grid.node({0, 0}));
+  const auto pf = pfim.solve();
+  // Targets as fractions (i / 8 of the u turn, j / 8 of the v turn).
+  const int targets[4][2] = {{2, 0}, {4, 4}, {1, 2}, {6, 3}};
+  std::vector<double> errors, hs;
+  for(int nu : {48, 96, 192}) {
+    const int nv = nu / 2;
+    Mesh<K> m = torus<K>(nu, nv, R, r);
+    const Domain d(m);
+    const AG::Mesh_curvature_tensor_metric<Domain> mc(d, delta);
+    AG::Fast_iterative_method<Domain, AG::Mesh_curvature_tensor_metric<Domain>, CGAL::Parallel_if_available_tag> fim(d, mc);
+    auto vertex = [&](int i, int j) { return typename Mesh<K>::Vertex_index(std::uint32_t(i * nv + j)); };
+    fim.add_source_node(d.node(vertex(0, 0)));
+    const auto f = fim.solve();
+    double worst = 0;
+    for(const auto& t : targets) {
+      const int i = t[0] * nu / 8, j = t[1] * nv / 8;
+      // The mesh vertex is the surface point of the grid node (same parameterization).
+      const auto gn = grid.node({i * 768 / nu, j * 384 / nv});
+      const auto S = surface.jet(grid.coordinates(gn)[0], grid.coordinates(gn)[1]).S;
+      const auto& q = m.point(vertex(i, j));
+      ASSERT_NEAR(CGAL::to_double(q.x()), CGAL::to_double(S[0]), 1e-12);
+      ASSERT_NEAR(CGAL::to_double(q.z()), CGAL::to_double(S[2]), 1e-12);
+      const double g = CGAL::to_double(pf.value(gn));
+      worst = (std::max)(worst, std::abs(CGAL::to_double(f.value(d.node(vertex(i, j)))) - g) / g);
+    }
+    errors.push_back(worst);
+    hs.push_back(2 * pi * R / nu);
+  }
+  const double order = std::log(errors[0] / errors[2]) / std::log(hs[0] / hs[2]);
+  std::printf("[mesh] torus MC against the parametric solver: max relative difference %.3e %.3e %.3e, "
+              "observed order %.2f\n", errors[0], errors[1], errors[2], order);
+  // First order from a single-vertex source (h log(1/h), method notes section 5): the difference
+  // falls at each refinement with an order of at least 0.5 over the three levels, and the finest
+  // mesh (192 x 96) is within 2%.
+  EXPECT_LT(errors[1], errors[0]);
+  EXPECT_LT(errors[2], errors[1]);
+  EXPECT_GT(order, 0.5);
   EXPECT_LT(errors[2], 0.02);
 }
 
@@ -806,6 +868,40 @@ TYPED_TEST(Mesh_test, GeometryImageCurvaturesAndDistancesApproachTheAnalyticSurf
   EXPECT_LT(gerr[1], gerr[0]);
   EXPECT_LT(gerr[2], gerr[1]);
   EXPECT_LT(gerr[2], 0.002);
+}
+
+// A rectangular patch triangulated with all diagonals the same way has corner triangles whose
+// three vertices lie on the border. With the square's corners at arc-length quarters of the
+// border, such a triangle could fall on one side of the square and flatten (NaN samples); the
+// corners are taken at the four sharpest border vertices instead: the image's corner samples are
+// the patch's corners, exactly (the parameterization fixes them, the sample interpolates).
+TYPED_TEST(Mesh_test, GeometryImageCornersAreThePatchCorners)
+{
+  typedef TypeParam K;
+  typedef AG::Geometry_image_surface<AG::Anisotropic_geodesic_traits<K>> GI;
+  const int n = 24;
+  Mesh<K> m;
+  std::vector<typename Mesh<K>::Vertex_index> v;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i) {
+      const double x = -1 + 2.0 * i / n, y = -1 + 2.0 * j / n;
+      v.push_back(m.add_vertex(typename K::Point_3(x, y, Gaussian_bump()(x, y))));
+    }
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i;
+      m.add_face(v[a], v[a + 1], v[a + n + 2]);
+      m.add_face(v[a], v[a + n + 2], v[a + n + 1]);
+    }
+  const GI gi(m, 9);
+  for(int cj : {0, 8})
+    for(int ci : {0, 8}) {
+      const auto p = gi.sample(ci, cj);
+      double nearest = 1e300;
+      for(int c : {0, n, n * (n + 1), n * (n + 1) + n})
+        nearest = (std::min)(nearest, std::sqrt(CGAL::to_double(CGAL::squared_distance(p, m.point(v[c])))));
+      EXPECT_LT(nearest, 1e-12) << "sample (" << ci << ", " << cj << ")";
+    }
 }
 
 TYPED_TEST(Mesh_test, GeometryImageRejectsMeshesThatAreNotDisks)

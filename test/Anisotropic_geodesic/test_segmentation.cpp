@@ -6,6 +6,7 @@
 // Tests of the shape-cluster segmentation, the cluster signatures and their matching (paper
 // section 5, method notes section 8):
 //  (a) compound cylinder (paper Fig. 8): with MDC two clusters split at the junction; what MC does;
+//      a perturbed seed order gives the same partition (paper Fig. 6);
 //  (b) sphere: every per-seed radius is half the antipodal distance (closed form); torus: the
 //      segmentation is equivariant under the rotation symmetry of the surface;
 //  (c) the Voronoi labels equal the argmin over separate solves (another algorithm);
@@ -282,6 +283,66 @@ TYPED_TEST(Segmentation, CompoundCylinderJunction)
     if(grid.is_node(typename Grid::Node_index(n))) {
       EXPECT_EQ(labels[n], mcr.label(0, typename Grid::Node_index(n)));
     }
+}
+
+// Paper section 5.1 (Fig. 6): "we perturbed the ordering of seed points ... and it resulted in
+// the same segmentation due to high curvature changes along the boundaries". On the compound
+// cylinder the MDC key g1 g2 is almost zero on both cylinders, so the default order there is
+// decided by tiny differences; adding noise of 1e-3 of the largest key reorders those nodes
+// (the test checks that the seeds move) but must leave the partition unchanged: the junction is a
+// barrier whatever the seeds' positions. Criterion: the same two clusters up to a renaming of the
+// labels, except inside the junction (two cells of margin, as in CompoundCylinderJunction), where
+// the boundary between them may move by a ring or two with the seeds (measured: two rings).
+TYPED_TEST(Segmentation, SeedOrderPerturbationKeepsTheSegmentation)
+{
+  typedef AG::Anisotropic_geodesic_traits<TypeParam> Traits;
+  typedef typename Traits::FT FT;
+  typedef AG::Compound_cylinder<Traits> Surface;
+  typedef AG::Regular_grid<Traits, 2> Grid;
+  typedef typename Grid::Node_index Node;
+  const Surface s(FT(1), FT(2), FT(4));
+  const int N = 64;
+  Mdc_case<Surface> c(s, N, N, 1.0, 1);
+  ASSERT_EQ(c.result.number_of_clusters(0), 2u);
+  std::vector<FT> key(c.grid.number_of_slots(), FT(0));
+  FT largest(0);
+  for(std::size_t n = 0; n < key.size(); ++n)
+    if(c.grid.is_node(Node(n))) {
+      const auto g = c.mdc.eigenvalues(Node(n));
+      key[n] = g[0] * g[1];
+      largest = (std::max)(largest, key[n]);
+    }
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> noise(0, 1e-3);
+  for(FT& k : key) k += FT(noise(random)) * largest;
+  AG::Shape_cluster_segmentation<Grid, typename Mdc_case<Surface>::Metric, CGAL::Sequential_tag> seg(c.grid, c.mdc);
+  const auto r = seg.segment(CGAL::make_property_map(key));
+  ASSERT_EQ(r.number_of_clusters(0), 2u);
+  EXPECT_NE(r.clusters(0)[0].seed, c.result.clusters(0)[0].seed) << "the noise did not change the first seed";
+  // Clusters matched by their majority (the labels may be renamed); every node whose cluster
+  // differs must lie in the junction (two cells of margin), where the boundary between the two
+  // parts is drawn whatever the seeds.
+  std::map<std::pair<int, int>, std::size_t> votes;
+  for(std::size_t n = 0; n < key.size(); ++n)
+    if(c.grid.is_node(Node(n))) ++votes[{c.result.label(0, Node(n)), r.label(0, Node(n))}];
+  std::map<int, std::pair<std::size_t, int>> rename;  // original label -> (votes, perturbed label)
+  for(const auto& v : votes) {
+    auto& best = rename[v.first.first];
+    if(v.second > best.first) best = {v.second, v.first.second};
+  }
+  ASSERT_EQ(rename.size(), 2u);
+  EXPECT_NE(rename[0].second, rename[1].second);
+  const double h = CGAL::to_double(c.grid.spacing()[1]);
+  const double lo = CGAL::to_double(s.junction_begin()) - 2 * h, hi = CGAL::to_double(s.junction_end()) + 2 * h;
+  std::size_t moved = 0;
+  for(std::size_t n = 0; n < key.size(); ++n) {
+    if(!c.grid.is_node(Node(n))) continue;
+    if(rename[c.result.label(0, Node(n))].second == r.label(0, Node(n))) continue;
+    ++moved;
+    const double v = CGAL::to_double(c.grid.coordinates(Node(n))[1]);
+    EXPECT_TRUE(v >= lo && v <= hi) << c.grid.describe(Node(n)) << " changed cluster outside the junction";
+  }
+  std::cout << "perturbed seed order: " << moved << " of " << N * N << " nodes changed cluster, all in the junction\n";
 }
 
 // (b) Sphere of radius R with MC: isotropic, M = G^-1 / (delta + 1/R), so the largest distance

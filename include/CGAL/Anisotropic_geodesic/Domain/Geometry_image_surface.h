@@ -15,6 +15,7 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/Surface_mesh.h>
@@ -29,6 +30,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -97,10 +99,14 @@ parametric surfaces (curvature metrics, grids, paths) works on it.
 
 Construction:
 1. the mesh is parameterized with `CGAL::Surface_mesh_parameterization`: its border is mapped to
-   the boundary of the unit square by arc length (`Square_border_arc_length_parameterizer_3`,
-   corners at the border vertices the parameterizer chooses) and the interior by the discrete
+   the boundary of the unit square by arc length (`Square_border_arc_length_parameterizer_3`)
+   and the interior by the discrete
    conformal map (`Discrete_conformal_map_parameterizer_3`, linear, angle preserving as far as
-   the fixed border allows);
+   the fixed border allows). The square's corners go to the four border vertices with the
+   smallest interior angle (the sum of their faces' angles) when all four are below 135 degrees,
+   as at the corners of a rectangular patch; otherwise the parameterizer splits the border in four
+   by arc length. A corner in the middle of a side of the square would flatten its triangles
+   (their three vertices on one straight side) and leave no parameter area there;
 2. the square is sampled at `N x N` points `(i, j) / (N - 1)`, each located in the 2D parameter
    mesh (`CGAL::Polygon_mesh_processing::locate_with_AABB_tree()`) and mapped to 3D by the
    barycentric interpolation of its face's vertex positions;
@@ -259,9 +265,39 @@ private:
     auto uv = sm.template add_property_map<sm_vertex, P2>("v:ag_uv").first;
     typedef SMP::Square_border_arc_length_parameterizer_3<SM> Border;
     typedef SMP::Discrete_conformal_map_parameterizer_3<SM, Border> Parameterizer;
-    const SMP::Error_code err = SMP::parameterize(sm, Parameterizer(), border, uv);
+    // The interior angle of each border vertex, in border order: the four sharpest become the
+    // square's corners if they are sharp enough (see the class documentation).
+    std::vector<std::pair<double, std::size_t>> angles;
+    std::vector<sm_vertex> ring;
+    for(sm_halfedge h : halfedges_around_face(border, sm)) {
+      const sm_vertex v = target(h, sm);
+      double a = 0;
+      for(sm_halfedge g : halfedges_around_target(v, sm)) {
+        if(is_border(g, sm)) continue;
+        const auto& x = sm.point(v);
+        const auto& p = sm.point(source(g, sm));
+        const auto& q = sm.point(target(next(g, sm), sm));
+        a += CGAL::to_double(CGAL::approximate_angle(p, x, q)) * CGAL_PI / 180;
+      }
+      angles.push_back({a, ring.size()});
+      ring.push_back(v);
+    }
+    std::sort(angles.begin(), angles.end());
+    Parameterizer parameterizer;
+    if(ring.size() >= 4 && angles[3].first < 0.75 * CGAL_PI) {
+      std::array<std::size_t, 4> c{{angles[0].second, angles[1].second, angles[2].second, angles[3].second}};
+      std::sort(c.begin(), c.end());
+      parameterizer = Parameterizer(Border(ring[c[0]], ring[c[1]], ring[c[2]], ring[c[3]]));
+    }
+    const SMP::Error_code err = SMP::parameterize(sm, parameterizer, border, uv);
     if(err != SMP::OK) throw Invalid_input(who + "the parameterization failed: " + SMP::get_error_message(err));
 
+    // The linear solve can fail without an error code (a singular system gives NaN).
+    for(sm_vertex v : vertices(sm))
+      if(!std::isfinite(CGAL::to_double(uv[v].x())) || !std::isfinite(CGAL::to_double(uv[v].y())))
+        throw Invalid_input(who + "the parameterization failed: vertex " + std::to_string(std::size_t(v)) +
+                            " of the mesh copy got a non-finite (u, v) (a degenerate or badly shaped triangle "
+                            "near the border?)");
     auto vimap = CGAL::get_initialized_vertex_index_map(tm);
     vertex_uv_.assign(num_vertices(tm), Parameter{{FT(0), FT(0)}});
     for(const auto& p : v2v)
@@ -284,6 +320,9 @@ private:
         const auto loc = PMP::locate_with_AABB_tree(q, tree, sm, parameters::vertex_point_map(uv3));
         const P3 p = PMP::construct_point(loc, sm);
         s[std::size_t(j) * N + i] = V3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+        if(!s[std::size_t(j) * N + i].allFinite())
+          throw Invalid_input(who + "the resampling failed at image sample (" + std::to_string(i) + ", " +
+                              std::to_string(j) + "): its parameter-space triangle is degenerate");
       }
     samples_.clear();
     for(const V3& x : s) samples_.push_back(Point_3(FT(x[0]), FT(x[1]), FT(x[2])));
