@@ -37,6 +37,15 @@ foreach(_src IN LISTS AG_TEST_SOURCES)
       AG_CLI_EXECUTABLE="$<TARGET_FILE:anisotropic_geodesic>")
     add_dependencies(${_name} anisotropic_geodesic)
   endif()
+  if(_name STREQUAL "test_mesh")
+    # CGAL's heat method, the reference of test_mesh, in its own unit: with AG_SANITIZE, UBSan's
+    # bool check is off for that unit only (a CGAL 5.5 bug, see heat_method_reference.cpp).
+    target_sources(${_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/heat_method_reference.cpp")
+    if(AG_SANITIZE)
+      set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/heat_method_reference.cpp" PROPERTIES
+        COMPILE_OPTIONS "-fno-sanitize=bool")
+    endif()
+  endif()
   ag_configure_target(${_name})
   gtest_discover_tests(${_name}
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"

@@ -36,7 +36,6 @@
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
@@ -47,6 +46,8 @@
 #include <boost/property_map/function_property_map.hpp>
 
 #include <gmock/gmock.h>
+#include "heat_method_reference.h"
+
 #include <gtest/gtest.h>
 #include "test_support.h"
 
@@ -173,14 +174,7 @@ std::vector<double> exact_distances(const Mesh<K>& m, typename Mesh<K>::Vertex_i
 template <class K>
 std::vector<double> heat_distances(const Mesh<K>& m, typename Mesh<K>::Vertex_index src)
 {
-  std::vector<double> out(m.number_of_vertices());
-  Mesh<K> copy = m;
-  auto dist = copy.template add_property_map<typename Mesh<K>::Vertex_index, double>("v:heat", 0).first;
-  CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh<K>> hm(copy);
-  hm.add_source(src);
-  hm.estimate_geodesic_distances(dist);
-  for(auto v : copy.vertices()) out[v.idx()] = dist[v];
-  return out;
+  return ag_test::heat_method_distances<K>(m, src);
 }
 
 template <class K>
