@@ -117,16 +117,9 @@ Json segment_mesh(const Mesh_segment_problem& p, const Output_target& out)
                                  [](Cli_mesh::Vertex_index) { return std::numeric_limits<double>::quiet_NaN(); }),
                                po);
   }
-  Json pictures = Json::object();
-  if(pictures_available()) {
-    View view;
-    view.azimuth = p.mesh.azimuth;
-    view.elevation = p.mesh.elevation;
-    view.panel_size = panels.size() > 2 ? 420 : 520;
-    write_surface_png(panels, join_path(out.directory, "segments.png"), view);
-    files.push_back("segments.png");
-    pictures["segments"] = "segments.png";
-  }
+  View view;
+  view.azimuth = p.mesh.azimuth;
+  view.elevation = p.mesh.elevation;
 
   Json j;
   j["program"] = {{"name", "anisotropic_geodesic"}, {"subcommand", "segment"}};
@@ -143,16 +136,8 @@ Json segment_mesh(const Mesh_segment_problem& p, const Output_target& out)
                  {"jet_fitting", m.radius > 0 ? Json{{"radius", m.radius}} : Json{{"rings", m.rings}}}};
   j["segmentation"] =
     segmentation_json(clusters.number_of_levels(), p.options, key_name, m.mode, clusters.statistics(), levels);
-  const auto& st = clusters.statistics();
-  j["solver"] = {{"solves", st.solves}, {"node_updates", st.node_updates}, {"threads", p.mesh.solver.threads},
-                 {"seconds", segment_seconds}};
-  j["segments"] = segments;
-  j["pictures"] = pictures;
-  if(pictures.contains("segments")) j["picture"] = {{"file", "segments.png"}};
-  j["files"] = files;
-  j["timings"] = {{"segment_seconds", segment_seconds}, {"output_seconds", seconds_since(t1)}};
-  write_json(join_path(out.directory, "summary.json"), j);
-  return j;
+  return finish_segment_summary(std::move(j), panels, view, clusters.statistics(), p.mesh.solver.threads, segment_seconds,
+                                std::move(segments), std::move(files), t1, out);
 }
 
 } // namespace ag_cli

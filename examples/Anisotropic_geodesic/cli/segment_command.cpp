@@ -184,6 +184,29 @@ Json segmentation_json(int levels, const AG::Shape_cluster_options<double>& opti
           {"per_level", std::move(per_level)}};
 }
 
+Json finish_segment_summary(Json j, const std::vector<Surface_panel>& panels, View view,
+                            const AG::Shape_cluster_statistics& statistics, int threads, double segment_seconds,
+                            Json segments, Json files, std::chrono::steady_clock::time_point output_start,
+                            const Output_target& out)
+{
+  Json pictures = Json::object();
+  if(pictures_available()) {
+    view.panel_size = panels.size() > 2 ? 420 : 520;
+    write_surface_png(panels, join_path(out.directory, "segments.png"), view);
+    files.push_back("segments.png");
+    pictures["segments"] = "segments.png";
+    j["picture"] = {{"file", "segments.png"}};
+  }
+  j["solver"] = {{"solves", statistics.solves}, {"node_updates", statistics.node_updates}, {"threads", threads},
+                 {"seconds", segment_seconds}};
+  j["segments"] = std::move(segments);
+  j["pictures"] = pictures;
+  j["files"] = std::move(files);
+  j["timings"] = {{"segment_seconds", segment_seconds}, {"output_seconds", seconds_since(output_start)}};
+  write_json(join_path(out.directory, "summary.json"), j);
+  return j;
+}
+
 std::string level_title(const std::string& title, int level, std::size_t clusters)
 {
   std::ostringstream s;
@@ -270,14 +293,7 @@ Json segment_surface(const Segment_problem& p, const Output_target& out)
     const std::vector<double> none(pts.size(), std::numeric_limits<double>::quiet_NaN());
     AG::IO::write_distance_PLY(join_path(out.directory, "segments.ply"), pts, finest.triangles, none, po);
   }
-  Json pictures = Json::object();
-  if(pictures_available()) {
-    View view;
-    view.panel_size = panels.size() > 2 ? 420 : 520;
-    write_surface_png(panels, join_path(out.directory, "segments.png"), view);
-    files.push_back("segments.png");
-    pictures["segments"] = "segments.png";
-  }
+  View view;
 
   Json j;
   j["program"] = {{"name", "anisotropic_geodesic"}, {"subcommand", "segment"}};
@@ -293,16 +309,8 @@ Json segment_surface(const Segment_problem& p, const Output_target& out)
   j["metric"] = metric_json(p.metric, delta, diagonal);
   j["segmentation"] = segmentation_json(clusters.number_of_levels(), p.options, key_name, p.metric.mode,
                                        clusters.statistics(), levels);
-  const auto& st = clusters.statistics();
-  j["solver"] = {{"solves", st.solves}, {"node_updates", st.node_updates}, {"threads", p.solver.threads},
-                 {"seconds", segment_seconds}};
-  j["segments"] = segments;
-  j["pictures"] = pictures;
-  if(pictures.contains("segments")) j["picture"] = {{"file", "segments.png"}};
-  j["files"] = files;
-  j["timings"] = {{"segment_seconds", segment_seconds}, {"output_seconds", seconds_since(t1)}};
-  write_json(join_path(out.directory, "summary.json"), j);
-  return j;
+  return finish_segment_summary(std::move(j), panels, view, clusters.statistics(), p.solver.threads, segment_seconds,
+                                std::move(segments), std::move(files), t1, out);
 }
 
 namespace {

@@ -13,12 +13,14 @@
 #include "output.h"
 #include "plane_problem.h"
 #include "surface_model.h"
+#include "surface_picture.h"
 #include "surface_problem.h"
 
 #include <CGAL/Anisotropic_geodesic/Segmentation/segment_into_shape_clusters.h>
 #include <CGAL/Anisotropic_geodesic/Signature/shape_cluster_signature.h>
 
 #include <array>
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -84,6 +86,17 @@ Json segment_json(int level, const Cluster& c, Json seed, const CGAL::Anisotropi
 Json segmentation_json(int levels, const CGAL::Anisotropic_geodesic::Shape_cluster_options<double>& options,
                        const std::string& key_name, const std::string& mode,
                        const CGAL::Anisotropic_geodesic::Shape_cluster_statistics& statistics, Json per_level);
+
+/*!
+Draws `panels` (one per level) to segments.png when pictures are available, completes `j` with
+`solver`, `segments`, `pictures`, `files` (`files` plus the picture) and `timings` (the output
+time since `output_start`), writes `out.directory`/summary.json and returns `j`: the end that
+`segment_surface()` and `segment_mesh()` share.
+*/
+Json finish_segment_summary(Json j, const std::vector<Surface_panel>& panels, View view,
+                            const CGAL::Anisotropic_geodesic::Shape_cluster_statistics& statistics, int threads,
+                            double segment_seconds, Json segments, Json files,
+                            std::chrono::steady_clock::time_point output_start, const Output_target& out);
 
 /// The caption of a level's panel.
 std::string level_title(const std::string& title, int level, std::size_t clusters);
