@@ -168,6 +168,23 @@ public:
       pair_mask_.push_back((std::uint32_t(1) << p[0]) | (std::uint32_t(1) << p[1]));
     for(const auto& t : stencil_.triples)
       triple_mask_.push_back((std::uint32_t(1) << t[0]) | (std::uint32_t(1) << t[1]) | (std::uint32_t(1) << t[2]));
+    // The simplex of the opposite vertices has the same Gram matrix, hence the same causality.
+    auto mirror_mask = [&](std::uint32_t mask) {
+      std::uint32_t r = 0;
+      for(int i = 0; i < nv; ++i)
+        if((mask >> i) & 1u) r |= std::uint32_t(1) << opposite_[i];
+      return r;
+    };
+    auto opposites = [&](const std::vector<std::uint32_t>& masks) {
+      std::vector<int> r(masks.size());
+      for(std::size_t k = 0; k < masks.size(); ++k) {
+        const auto it = std::find(masks.begin(), masks.end(), mirror_mask(masks[k]));
+        r[k] = it == masks.end() ? int(k) : int(it - masks.begin());
+      }
+      return r;
+    };
+    opposite_pair_ = opposites(pair_mask_);
+    opposite_triple_ = opposites(triple_mask_);
     for(const auto& p : stencil_.pairs)
       pair_euclid_.push_back(FT(1 - 1e-9) * segment_distance(y_[p[0]], y_[p[1]]));
     for(const auto& t : stencil_.triples)
@@ -212,31 +229,53 @@ public:
     if(constant_) {
       Eigen::Matrix<FT, D, D> M = m(Node_index(0), g.origin());
       double lmax = 0, lmin = 0;
-      n_const_ = internal::pack<FT, D>(internal::checked_spd_inverse<FT, D>(
+      const_data_.n = internal::pack<FT, D>(internal::checked_spd_inverse<FT, D>(
           M, [] { return std::string("every node (constant field)"); }, &lmax, &lmin));
-      scale_const_ = FT(1) / CGAL::sqrt(FT(lmax));
+      const_data_.scale = FT(1) / CGAL::sqrt(FT(lmax));
       max_step_ = longest / std::sqrt(lmin);
       build_constant_tables();
-      mask_const_ = noncausal_vertices(n_const_);
+      const_data_.mask = noncausal_vertices(const_data_.n);
     } else {
       const std::size_t nblocks = g.number_of_blocks();
-      n_.resize(g.number_of_slots());
-      scale_.resize(g.number_of_slots());
-      mask_.resize(g.number_of_slots(), 0);
+      // A narrow band fills its bricks to a half or less: its records are then stored per node,
+      // found through a table of slots (4 bytes per slot instead of a record).
+      std::vector<std::uint32_t> first_record(nblocks + 1, 0);
+      const bool compact = 4 * g.number_of_nodes() < 3 * g.number_of_slots() &&
+                           g.number_of_nodes() < std::size_t(std::numeric_limits<std::uint32_t>::max());
+      if(compact) {
+        for(std::size_t b = 0; b < nblocks; ++b) {
+          std::uint32_t count = 0;
+          for(std::size_t l = 0; l < Discretization::block_size; ++l)
+            count += g.is_node(Node_index(b * Discretization::block_size + l)) ? 1 : 0;
+          first_record[b + 1] = first_record[b] + count;
+        }
+        record_of_.resize(g.number_of_slots());
+      }
+      // (Node_data's constructor leaves it uninitialised: the threads below write each record
+      // first, so its pages are also mapped by them, not by this thread.)
+      data_.resize(compact ? g.number_of_nodes() : g.number_of_slots());
       std::vector<double> block_step(nblocks, 0.0);
       for_each_block<ConcurrencyTag>(nblocks, [&](std::size_t b) {
         const Node_index first = Node_index(b * Discretization::block_size);
         const Node_index last = Node_index(first + Discretization::block_size);
+        std::uint32_t record = first_record[b];
         double step = 0;
         for(Node_index n = first; n != last; ++n) {
-          if(!g.is_node(n)) continue;
+          const bool node = g.is_node(n);
+          if(compact) record_of_[n] = node ? record : std::uint32_t(-1);
+          Node_data& nd = data_[compact ? record : std::size_t(n)];
+          if(!node) {
+            if(!compact) nd = Node_data(Packed{}, FT(0), 0);  // never read; defined all the same
+            continue;
+          }
+          ++record;
           Eigen::Matrix<FT, D, D> M = m(n, g.coordinates(n));
           double lmax = 0, lmin = 0;
-          n_[n] = internal::pack<FT, D>(
+          nd.n = internal::pack<FT, D>(
               internal::checked_spd_inverse<FT, D>(M, [&] { return g.describe(n); }, &lmax, &lmin));
-          scale_[n] = FT(1) / CGAL::sqrt(FT(lmax));
+          nd.scale = FT(1) / CGAL::sqrt(FT(lmax));
           step = (std::max)(step, longest / std::sqrt(lmin));
-          mask_[n] = noncausal_vertices(n_[n]);
+          nd.mask = noncausal_vertices(nd.n);
         }
         block_step[b] = step;
       });
@@ -303,9 +342,9 @@ public:
   {
     const int nv = int(y_.size());
     changed &= all_vertices_;
-    const internal::Packed_symmetric<FT, D>& N = constant_ ? n_const_ : n_[n];
-    const FT scale = constant_ ? scale_const_ : scale_[n];
-    Gram gram(N);  // the Gram entries of this node, computed when first needed
+    const Node_data& nd = data(n);
+    const FT scale = nd.scale;
+    Gram gram(nd.n);  // the Gram entries of this node, computed when first needed
     for(std::uint32_t bits = changed; bits; bits &= bits - 1) {
       const int i = __builtin_ctz(bits);
       if(constant_) {
@@ -385,7 +424,7 @@ public:
   */
   bool may_depend_downwind(Node_index m, int j) const
   {
-    const std::uint32_t mask = constant_ ? mask_const_ : mask_[m];
+    const std::uint32_t mask = data(m).mask;
     return (mask >> j) & 1u;
   }
 
@@ -393,18 +432,34 @@ public:
   /// the exact distance for a tensor that is constant near `n`.
   FT distance(Node_index n, const Coordinates& d) const
   {
-    const internal::Packed_symmetric<FT, D>& N = constant_ ? n_const_ : n_[n];
-    return CGAL::sqrt(internal::bilinear<FT, D>(N, d, d));
+    return CGAL::sqrt(internal::bilinear<FT, D>(data(n).n, d, d));
   }
 
   /// The dual tensor `N = M^-1` at node `n`.
   Eigen::Matrix<FT, D, D> dual_tensor(Node_index n) const
   {
-    return internal::unpack<FT, D>(constant_ ? n_const_ : n_[n]);
+    return internal::unpack<FT, D>(data(n).n);
   }
 
 private:
   typedef internal::Packed_symmetric<FT, D> Packed;
+
+  // What the update reads of a node, in one record: the dual tensor N = M^-1, the bound
+  // sqrt(lambda_min(N)) of its costs per unit length and its non-causal vertices.
+  struct Node_data
+  {
+    Node_data() {}  // uninitialised (see the constructor)
+    Node_data(const Packed& p, FT s, std::uint32_t k) : n(p), scale(s), mask(k) {}
+    Packed n;
+    FT scale;
+    std::uint32_t mask;
+  };
+
+  const Node_data& data(Node_index n) const
+  {
+    if(constant_) return const_data_;
+    return record_of_.empty() ? data_[n] : data_[record_of_[n]];
+  }
 
   // The Gram entries y_i^T N y_j of one node, each computed on first use.
   struct Gram
@@ -499,7 +554,7 @@ private:
 
   void build_constant_tables()
   {
-    const auto& N = n_const_;
+    const auto& N = const_data_.n;
     for(const auto& y : y_)
       vcost_.push_back(CGAL::sqrt(internal::bilinear<FT, D>(N, y, y)));
     for(const auto& p : stencil_.pairs) {
@@ -576,10 +631,10 @@ private:
       if(internal::hopf_lax_simplex<FT, 2>(q, q + 4, q[6], vv, c) && c < best) best = c;
       return;
     }
-    FT qbuf[4];
-    if(!internal::invert_gram_2(diagonal(gram, p[0]), off_diagonal(gram, int(s)), diagonal(gram, p[1]), qbuf))
-      return;
-    if(internal::hopf_lax_simplex<FT, 2>(qbuf, vv, c) && c < best) best = c;
+    FT adj[4];
+    const FT det = internal::adjugate_gram_2(diagonal(gram, p[0]), off_diagonal(gram, int(s)), diagonal(gram, p[1]), adj);
+    if(!(det > FT(0))) return;
+    if(internal::hopf_lax_simplex<FT, 2>(adj, vv, c, det) && c < best) best = c;
   }
 
   // Returns true if the triple's interior solution was accepted: then no edge of it can do better.
@@ -596,10 +651,11 @@ private:
       const FT* q = &triple_q_[13 * s];
       if(!internal::hopf_lax_simplex<FT, 3>(q, q + 9, q[12], vv, c)) return false;
     } else {
-      FT gm[9], qbuf[9];
+      FT gm[9], adj[9];
       triple_gram(s, gram, gm);
-      if(!internal::invert_gram_3(gm, qbuf)) return false;
-      if(!internal::hopf_lax_simplex<FT, 3>(qbuf, vv, c)) return false;
+      const FT det = internal::adjugate_gram_3(gm, adj);
+      if(!(det > FT(0))) return false;
+      if(!internal::hopf_lax_simplex<FT, 3>(adj, vv, c, det)) return false;
     }
     if(c < best) best = c;
     return true;
@@ -627,11 +683,13 @@ private:
     std::uint32_t mask = 0;
     Gram gram(N);
     for(std::size_t k = 0; k < stencil_.pairs.size(); ++k)
-      if(off_diagonal(gram, int(k)) < FT(0))
-        mask |= pair_mask_[k];
+      if(std::size_t(opposite_pair_[k]) >= k && off_diagonal(gram, int(k)) < FT(0))
+        mask |= pair_mask_[k] | pair_mask_[opposite_pair_[k]];
     if constexpr(D == 3) {
       for(std::size_t s = 0; s < stencil_.triples.size(); ++s) {
-        if((mask & triple_mask_[s]) == triple_mask_[s]) continue;
+        if(std::size_t(opposite_triple_[s]) < s) continue;
+        const std::uint32_t both = triple_mask_[s] | triple_mask_[opposite_triple_[s]];
+        if((mask & both) == both) continue;
         FT g[9];
         triple_gram(s, gram, g);
         const FT c00 = g[4] * g[8] - g[5] * g[7];
@@ -640,7 +698,7 @@ private:
         const FT det = g[0] * c00 + g[1] * c01 + g[2] * c02;
         if(!(det > FT(0)) || g[2] * g[7] - g[1] * g[8] > FT(0) || g[1] * g[5] - g[2] * g[4] > FT(0) ||
            g[2] * g[3] - g[0] * g[5] > FT(0))
-          mask |= triple_mask_[s];
+          mask |= both;
       }
     }
     return mask;
@@ -676,18 +734,16 @@ private:
   std::vector<std::uint16_t> border_local_;  // per (local slot, vertex): slot in the target block
   std::vector<int> opposite_, mirrored_;
   std::vector<std::uint32_t> pair_mask_, triple_mask_;
+  std::vector<int> opposite_pair_, opposite_triple_;  // the simplex of the opposite vertices
   std::vector<std::array<int, 3>> triple_pairs_;
   std::vector<FT> triple_lb_;
   std::uint32_t all_vertices_ = 0;
   std::vector<std::vector<int>> vertex_pairs_, vertex_triples_;
-  std::uint32_t mask_const_ = 0;
-  std::vector<std::uint32_t> mask_;
   bool constant_ = false;
-  internal::Packed_symmetric<FT, D> n_const_{};
-  std::vector<internal::Packed_symmetric<FT, D>> n_;
-  FT scale_const_ = FT(0);
+  Node_data const_data_{Packed{}, FT(0), 0};
+  std::vector<Node_data> data_;          // per slot, or per node with record_of_
+  std::vector<std::uint32_t> record_of_;  // slot -> record of a sparse grid (empty if dense)
   double max_step_ = 0;
-  std::vector<FT> scale_;  // 1 / sqrt(lambda_max(M)) = sqrt(lambda_min(N)) per node
   std::vector<FT> pair_euclid_, triple_euclid_, pair_lb_;
   std::vector<FT> vcost_, pair_q_, triple_q_;
   std::vector<Packed> dcoef_, pcoef_;  // Gram coefficients of the vertices and of the pairs

@@ -32,8 +32,11 @@ namespace internal {
 // interior (or the quadratic has no real root); `out` is then untouched.
 // `q1` holds the row sums of Q and `a` their sum (1^T Q 1); they depend on the simplex and the
 // metric only, so callers with a constant metric precompute them.
+// Q may also be given up to a positive factor r, with `rhs` = r: the equation becomes
+// (v - g 1)^T (r Q) (v - g 1) = r and the acceptance test is unchanged, so a caller can pass the
+// adjugate of the Gram matrix with rhs = its determinant and save the divisions of the inverse.
 template <class FT, int m>
-inline bool hopf_lax_simplex(const FT* Q, const FT* q1, FT a, const FT* v, FT& out)
+inline bool hopf_lax_simplex(const FT* Q, const FT* q1, FT a, const FT* v, FT& out, FT rhs = FT(1))
 {
   FT vmin = v[0];
   for(int i = 1; i < m; ++i)
@@ -50,7 +53,7 @@ inline bool hopf_lax_simplex(const FT* Q, const FT* q1, FT a, const FT* v, FT& o
     b += sw;
     c += w[i] * sw;
   }
-  c -= FT(1);
+  c -= rhs;
   // a t^2 - 2 b t + c = 0
   const FT disc = b * b - a * c;
   if(!(disc >= FT(0)) || !(a > FT(0)))
@@ -65,7 +68,7 @@ inline bool hopf_lax_simplex(const FT* Q, const FT* q1, FT a, const FT* v, FT& o
 
 // The same with the row sums computed here.
 template <class FT, int m>
-inline bool hopf_lax_simplex(const FT* Q, const FT* v, FT& out)
+inline bool hopf_lax_simplex(const FT* Q, const FT* v, FT& out, FT rhs = FT(1))
 {
   FT q1[m], a(0);
   for(int i = 0; i < m; ++i) {
@@ -75,7 +78,7 @@ inline bool hopf_lax_simplex(const FT* Q, const FT* v, FT& out)
     q1[i] = s1;
     a += s1;
   }
-  return hopf_lax_simplex<FT, m>(Q, q1, a, v, out);
+  return hopf_lax_simplex<FT, m>(Q, q1, a, v, out, rhs);
 }
 
 // Inverse of a symmetric positive definite 2x2 or 3x3 Gram matrix, full row-major storage.
@@ -90,6 +93,30 @@ inline bool invert_gram_2(FT g00, FT g01, FT g11, FT* q)
   q[1] = q[2] = -g01 / det;
   q[3] = g00 / det;
   return true;
+}
+
+// The adjugate (det times the inverse) of a symmetric 2x2 or 3x3 Gram matrix, full row-major
+// storage, and its determinant: with `hopf_lax_simplex(adj, v, out, det)` no division is needed.
+// The Gram matrix is positive definite iff the determinant is > 0 (the diagonal is, being squared norms).
+template <class FT>
+inline FT adjugate_gram_2(FT g00, FT g01, FT g11, FT* adj)
+{
+  adj[0] = g11;
+  adj[1] = adj[2] = -g01;
+  adj[3] = g00;
+  return g00 * g11 - g01 * g01;
+}
+
+template <class FT>
+inline FT adjugate_gram_3(const FT* g /* full symmetric 3x3 */, FT* adj)
+{
+  adj[0] = g[4] * g[8] - g[5] * g[7];
+  adj[1] = adj[3] = g[5] * g[6] - g[3] * g[8];
+  adj[2] = adj[6] = g[3] * g[7] - g[4] * g[6];
+  adj[4] = g[0] * g[8] - g[2] * g[6];
+  adj[5] = adj[7] = g[2] * g[3] - g[0] * g[5];
+  adj[8] = g[0] * g[4] - g[1] * g[3];
+  return g[0] * adj[0] + g[1] * adj[3] + g[2] * adj[6];
 }
 
 template <class FT>
