@@ -67,7 +67,8 @@ void Face_MC(benchmark::State& state)
 } // namespace
 
 // Arguments: nodes per axis, threads (1: sequential).
-BENCHMARK(Torus_MC)->Args({100, 1})->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(Face_MC)->Args({100, 1})->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+// The targets (issue 3) are for 2 cores: {100, 2} and {1000, 2}.
+BENCHMARK(Torus_MC)->Args({100, 1})->Args({100, 2})->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(Face_MC)->Args({100, 1})->Args({100, 2})->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -118,8 +118,8 @@ public:
       if(!found)
         throw Invalid_input("Hopf_lax_update: the stencil is not symmetric");
     }
-    if(stencil_.pairs.size() > 128)
-      throw Invalid_input("Hopf_lax_update: the stencil has more than 128 pairs");
+    if(stencil_.pairs.size() > 128 || stencil_.triples.size() > 128)
+      throw Invalid_input("Hopf_lax_update: the stencil has more than 128 pairs or 128 triples");
     if(stencil_.radius >= Discretization::block_side / 2)
       throw Invalid_input("Hopf_lax_update: the stencil is too wide for the grid's blocks");
     for(const auto& o : stencil_.vertices) {
@@ -145,12 +145,12 @@ public:
       }
     }
     all_vertices_ = nv == 32 ? ~std::uint32_t(0) : (std::uint32_t(1) << nv) - 1;
-    vertex_pairs_.assign(nv, {});
-    vertex_triples_.assign(nv, {});
+    vertex_pairs_.assign(nv, Bits{0, 0});
+    vertex_triples_.assign(nv, Bits{0, 0});
     for(std::size_t k = 0; k < stencil_.pairs.size(); ++k)
-      for(int i : stencil_.pairs[k]) vertex_pairs_[i].push_back(int(k));
+      for(int i : stencil_.pairs[k]) set_bit(vertex_pairs_[i], k);
     for(std::size_t k = 0; k < stencil_.triples.size(); ++k)
-      for(int i : stencil_.triples[k]) vertex_triples_[i].push_back(int(k));
+      for(int i : stencil_.triples[k]) set_bit(vertex_triples_[i], k);
     for(const auto& t : stencil_.triples) {
       std::array<int, 3> tp{-1, -1, -1};
       for(int e = 0; e < 3; ++e) {
@@ -340,7 +340,6 @@ public:
   */
   FT evaluate(Node_index n, const FT* v, FT best, std::uint32_t changed = ~std::uint32_t(0)) const
   {
-    const int nv = int(y_.size());
     changed &= all_vertices_;
     const Node_data& nd = data(n);
     const FT scale = nd.scale;
@@ -354,49 +353,29 @@ public:
         if(c < best) best = c;
       }
     }
+    // The simplices that contain a changed vertex, as bit sets: each is visited once, in index
+    // order, without a test per simplex (the branches of a scan were a fifth of the time).
+    Bits pairs{0, 0}, triples{0, 0};
+    for(std::uint32_t bits = changed; bits; bits &= bits - 1) {
+      const int i = __builtin_ctz(bits);
+      for(int w = 0; w < 2; ++w) {
+        pairs[w] |= vertex_pairs_[i][w];
+        if constexpr(D == 3) triples[w] |= vertex_triples_[i][w];
+      }
+    }
     // Triples first (3D): an accepted triple is the minimum over its closed triangle, so its
     // edges need no evaluation.
-    std::uint64_t covered[2] = {0, 0};
-    auto cover = [&](int k) { covered[k >> 6] |= std::uint64_t(1) << (k & 63); };
-    auto is_covered = [&](int k) { return (covered[k >> 6] >> (k & 63)) & 1u; };
-    // Fewer than half of the vertices changed? Then walking their incident simplices beats a full
-    // scan (measured). Counted by clearing bits: no popcnt instruction needed.
-    bool few = true;
-    {
-      int count = 0;
-      for(std::uint32_t bits = changed; bits && few; bits &= bits - 1) few = ++count * 2 < nv;
-    }
     if constexpr(D == 3) {
-      auto triple = [&](std::size_t s) {
-        if(evaluate_triple(s, gram, scale, v, best))
-          for(int e : triple_pairs_[s]) cover(e);
-      };
-      if(few) {
-        for(std::uint32_t bits = changed; bits; bits &= bits - 1) {
-          const int i = __builtin_ctz(bits);
-          const std::uint32_t earlier = changed & ((std::uint32_t(1) << i) - 1);
-          for(int s : vertex_triples_[i])
-            if(!(triple_mask_[s] & earlier)) triple(std::size_t(s));
+      for(int w = 0; w < 2; ++w)
+        for(std::uint64_t b = triples[w]; b; b &= b - 1) {
+          const std::size_t t = std::size_t(64 * w + __builtin_ctzll(b));
+          if(evaluate_triple(t, gram, scale, v, best))
+            for(int e : triple_pairs_[t]) pairs[e >> 6] &= ~(std::uint64_t(1) << (e & 63));
         }
-      } else {
-        const std::size_t nt = triple_mask_.size();
-        for(std::size_t s = 0; s < nt; ++s)
-          if(triple_mask_[s] & changed) triple(s);
-      }
     }
-    if(few) {
-      // Few changed vertices: walk the simplices incident to each, once each.
-      for(std::uint32_t bits = changed; bits; bits &= bits - 1) {
-        const int i = __builtin_ctz(bits);
-        const std::uint32_t earlier = changed & ((std::uint32_t(1) << i) - 1);
-        for(int s : vertex_pairs_[i])
-          if(!(pair_mask_[s] & earlier) && !is_covered(s)) evaluate_pair(std::size_t(s), gram, scale, v, best);
-      }
-    } else {
-      const std::size_t np = pair_mask_.size();
-      for(std::size_t s = 0; s < np; ++s)
-        if((pair_mask_[s] & changed) && !is_covered(int(s))) evaluate_pair(s, gram, scale, v, best);
-    }
+    for(int w = 0; w < 2; ++w)
+      for(std::uint64_t b = pairs[w]; b; b &= b - 1)
+        evaluate_pair(std::size_t(64 * w + __builtin_ctzll(b)), gram, scale, v, best);
     return best;
   }
 
@@ -738,7 +717,9 @@ private:
   std::vector<std::array<int, 3>> triple_pairs_;
   std::vector<FT> triple_lb_;
   std::uint32_t all_vertices_ = 0;
-  std::vector<std::vector<int>> vertex_pairs_, vertex_triples_;
+  typedef std::array<std::uint64_t, 2> Bits;
+  static void set_bit(Bits& b, std::size_t k) { b[k >> 6] |= std::uint64_t(1) << (k & 63); }
+  std::vector<Bits> vertex_pairs_, vertex_triples_;  // per vertex: the simplices that contain it
   bool constant_ = false;
   Node_data const_data_{Packed{}, FT(0), 0};
   std::vector<Node_data> data_;          // per slot, or per node with record_of_

@@ -85,37 +85,15 @@ FT sign_of(const FT& x) { return FT(int(x > FT(0)) - int(x < FT(0))); }
 
 } // namespace internal
 
-/*!
-\ingroup PkgAnisotropicGeodesicMetrics
+namespace internal {
 
-\brief Computes the differential geometry at `(u, v)` from the jet `jet` of the surface there.
-
-`u` and `v` only name the point in error messages. The principal curvatures are the eigenvalues
-of the symmetric matrix `L^-1 B L^-T`, `G = L L^T` the Cholesky factorisation, which has the
-eigenvalues of `W` but, unlike `W`, is symmetric: its closed-form 2 x 2 eigen-decomposition
-gives orthogonal eigenvectors and real eigenvalues even where rounding makes `W` slightly
-non-normal (near umbilics). `det G` is taken as `|S_u x S_v|^2` (Lagrange's identity), which
-keeps its relative accuracy where `E G - F^2` would cancel. Constant time.
-
-\param jet the jet of the surface at `(u, v)`
-\param u the first parameter of the point (for error messages only)
-\param v the second parameter of the point (for error messages only)
-\param umbilic_tolerance the relative threshold of the `umbilic` flag. The default 1e-8 flags
-points whose principal directions are undetermined in practice; it leaves a margin for inputs
-known to ~10 digits (at the reference umbilic of the ellipsoid, whose `(u, v)` is rounded to 10
-digits, the relative gap is 2.6e-11).
-
-\pre `jet` holds finite values.
-\throws Invalid_input naming `(u, v)` if the first fundamental form is singular there:
-`|S_u x S_v| <= 1e-12 (|S_u|^2 + |S_v|^2)`, or not finite. The bound is relative to the size of
-`G` and not to `|S_u| |S_v|`, so that a pole at which `S_v` is only a rounding residue (the
-sphere at `u = pi`, where `sin u` is 1.2e-16 and not 0) is caught as well.
-*/
+// compute_parametric_geometry(), optionally without the principal directions (a1, a2, e1, e2
+// are then zero): the curvature metric with p = 1 and the isotropic metric do not need them,
+// and they are a tenth of the time of a grid's tensor setup.
 template <class Traits>
 Parametric_geometry<Traits>
-compute_parametric_geometry(const Parametric_surface_jet<Traits>& jet,
-                            const typename Traits::FT& u, const typename Traits::FT& v,
-                            double umbilic_tolerance = 1e-8)
+parametric_geometry(const Parametric_surface_jet<Traits>& jet, const typename Traits::FT& u,
+                    const typename Traits::FT& v, double umbilic_tolerance, bool directions)
 {
   typedef typename Traits::FT FT;
   typedef Parametric_geometry<Traits> Geometry;
@@ -161,6 +139,11 @@ compute_parametric_geometry(const Parametric_surface_jet<Traits>& jet,
   g.gaussian_curvature = (L * N - M * M) / det;
   g.umbilic = CGAL::to_double(d) <= umbilic_tolerance * CGAL::to_double(CGAL::abs(m) + d);
 
+  if(!directions) {
+    g.a1 = g.a2 = Vector2::Zero();
+    g.e1 = g.e2 = Vector3::Zero();
+    return g;
+  }
   // Eigenvector of k1 of [[a00, a01], [a01, a11]]: of the two equivalent forms take the one
   // without cancellation (h + d with h >= 0, d - h with h < 0).
   Vector2 y1;
@@ -184,6 +167,43 @@ compute_parametric_geometry(const Parametric_surface_jet<Traits>& jet,
   g.e1 /= g.e1.norm();
   g.e2 /= g.e2.norm();
   return g;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgAnisotropicGeodesicMetrics
+
+\brief Computes the differential geometry at `(u, v)` from the jet `jet` of the surface there.
+
+`u` and `v` only name the point in error messages. The principal curvatures are the eigenvalues
+of the symmetric matrix `L^-1 B L^-T`, `G = L L^T` the Cholesky factorisation, which has the
+eigenvalues of `W` but, unlike `W`, is symmetric: its closed-form 2 x 2 eigen-decomposition
+gives orthogonal eigenvectors and real eigenvalues even where rounding makes `W` slightly
+non-normal (near umbilics). `det G` is taken as `|S_u x S_v|^2` (Lagrange's identity), which
+keeps its relative accuracy where `E G - F^2` would cancel. Constant time.
+
+\param jet the jet of the surface at `(u, v)`
+\param u the first parameter of the point (for error messages only)
+\param v the second parameter of the point (for error messages only)
+\param umbilic_tolerance the relative threshold of the `umbilic` flag. The default 1e-8 flags
+points whose principal directions are undetermined in practice; it leaves a margin for inputs
+known to ~10 digits (at the reference umbilic of the ellipsoid, whose `(u, v)` is rounded to 10
+digits, the relative gap is 2.6e-11).
+
+\pre `jet` holds finite values.
+\throws Invalid_input naming `(u, v)` if the first fundamental form is singular there:
+`|S_u x S_v| <= 1e-12 (|S_u|^2 + |S_v|^2)`, or not finite. The bound is relative to the size of
+`G` and not to `|S_u| |S_v|`, so that a pole at which `S_v` is only a rounding residue (the
+sphere at `u = pi`, where `sin u` is 1.2e-16 and not 0) is caught as well.
+*/
+template <class Traits>
+Parametric_geometry<Traits>
+compute_parametric_geometry(const Parametric_surface_jet<Traits>& jet,
+                            const typename Traits::FT& u, const typename Traits::FT& v,
+                            double umbilic_tolerance = 1e-8)
+{
+  return internal::parametric_geometry<Traits>(jet, u, v, umbilic_tolerance, true);
 }
 
 /*!

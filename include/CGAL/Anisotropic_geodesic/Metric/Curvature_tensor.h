@@ -187,7 +187,7 @@ public:
   template <class Node_index>
   Matrix operator()(Node_index /* n */, const Coordinates& uv) const
   {
-    return compute_parametric_geometry(s_, uv[0], uv[1]).G_inverse;
+    return internal::parametric_geometry<Traits>(s_.jet(uv[0], uv[1]), uv[0], uv[1], 1e-8, false).G_inverse;
   }
 
   /// The surface.
@@ -235,7 +235,9 @@ public:
   template <class Node_index>
   Matrix operator()(Node_index /* n */, const Coordinates& uv) const
   {
-    return curvature_parameter_tensor(compute_parametric_geometry(s_, uv[0], uv[1]), delta_, p_);
+    // (p = 1 uses the eigenvector-free form: no principal directions needed)
+    return curvature_parameter_tensor(
+        internal::parametric_geometry<Traits>(s_.jet(uv[0], uv[1]), uv[0], uv[1], 1e-8, p_ != FT(1)), delta_, p_);
   }
 
   /// The tangent-plane tensor `M3 = J M_uv J^T` at parameter point `uv` (for output and for the
