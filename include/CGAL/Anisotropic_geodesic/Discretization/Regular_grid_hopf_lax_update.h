@@ -240,8 +240,8 @@ public:
       const_data_.mask = noncausal_vertices(const_data_.n);
     } else {
       const std::size_t nblocks = g.number_of_blocks();
-      // A narrow band fills its bricks to a half or less: its records are then stored per node,
-      // found through a table of slots (4 bytes per slot instead of a record).
+      // A narrow band fills its bricks to about a half: when at most 3/4 of the slots are nodes the
+      // records are stored per node, found through a table of slots (4 bytes per slot).
       std::vector<std::uint32_t> first_record(nblocks + 1, 0);
       const bool compact = 4 * g.number_of_nodes() < 3 * g.number_of_slots() &&
                            g.number_of_nodes() < std::size_t(std::numeric_limits<std::uint32_t>::max());
@@ -266,12 +266,11 @@ public:
         for(Node_index n = first; n != last; ++n) {
           const bool node = g.is_node(n);
           if(compact) record_of_[n] = node ? record : std::uint32_t(-1);
-          Node_data& nd = data_[compact ? record : std::size_t(n)];
           if(!node) {
-            if(!compact) nd = Node_data(Packed{}, FT(0), 0);  // never read; defined all the same
+            if(!compact) data_[n] = Node_data(Packed{}, FT(0), 0);  // never read; defined all the same
             continue;
           }
-          ++record;
+          Node_data& nd = data_[compact ? std::size_t(record++) : std::size_t(n)];
           Eigen::Matrix<FT, D, D> M = m(n, g.coordinates(n));
           double lmax = 0, lmin = 0;
           nd.n = internal::pack<FT, D>(
