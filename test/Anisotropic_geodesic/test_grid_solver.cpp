@@ -893,6 +893,90 @@ TEST(Threads, SameResultForAnyThreadCount3d)
   expect_same_fields(g, s, run(CGAL::Parallel_tag(), 2), "sequential vs 2 threads");
 }
 
+// ------------------------------------------------------------------ front width
+
+// The front width changes the order of the updates, not the scheme: the solve converges to the
+// same fixed point. The reference is the plain method (infinite width) on the same grid; the
+// values may differ only by the changes below the tolerance (1e-12) that the two orders leave
+// undone, hence 1e-10 (measured: 4e-16 on a 1000^2 torus).
+template <class Grid, class Field>
+void expect_same_fixed_point(const Grid& g, const Field& plain, const Field& f, double width)
+{
+  EXPECT_TRUE(f.statistics().converged) << "width " << width;
+  for(std::size_t n = 0; n < g.number_of_slots(); ++n) {
+    const typename Grid::Node_index k(n);
+    if(!g.is_node(k)) continue;
+    ASSERT_TRUE(plain.value(k) < inf && f.value(k) < inf) << "width " << width << ", " << g.describe(k);
+    EXPECT_NEAR(plain.value(k), f.value(k), 1e-10) << "width " << width << ", " << g.describe(k);
+    EXPECT_EQ(plain.label(k), f.label(k)) << "width " << width << ", " << g.describe(k);
+  }
+}
+
+TEST(FrontWidth, SameFixedPointAsThePlainMethod2dWithLabels)
+{
+  const Grid2 g({97, 89}, {0.021, 0.023}, Vec2(-1, -1));
+  const auto tf = AG::make_tensor_field<Traits, 2>(Swirl_tensor());
+  typedef decltype(tf) Field;
+  const std::vector<Vec2> src = {Vec2(-0.5, -0.4), Vec2(0.4, 0.3), Vec2(0.5, -0.7)};
+  auto run = [&](double width, int sources, int threads) {
+    Fim<Grid2, Field, CGAL::Parallel_tag> fim(g, tf);
+    for(int i = 0; i < sources; ++i) fim.add_source(src[std::size_t(i)], i);
+    AG::Fim_options<double> o;
+    o.front_width = width;
+    o.label_slots = sources > 1 ? 2 : 0;
+    o.number_of_threads = threads;
+    return fim.solve(o);
+  };
+  for(int sources : {1, 3}) {
+    const auto plain = run(inf, sources, 1);
+    for(double width : {0.0, 0.25, 1.0, 4.0}) {
+      const auto f = run(width, sources, 2);
+      expect_same_fixed_point(g, plain, f, width);
+      // Bit for bit the same for any number of threads, as without a window.
+      expect_same_fields(g, f, run(width, sources, 1), "front width, 1 vs 2 threads");
+      if(width < 4) {
+        EXPECT_NE(f.statistics().node_updates, plain.statistics().node_updates) << "width " << width;
+      }
+    }
+  }
+}
+
+// The documented gain: on a parametric surface's curvature metric a width of 1 halves the updates
+// (measured 3.42 to 1.76 updates per node on this 200^2 torus).
+TEST(FrontWidth, SavesUpdatesOnTheTorusCurvatureMetric)
+{
+  const AG::Torus<Traits> torus(2, 1);
+  const Grid2 g = AG::make_parameter_grid(torus, 200, 200);
+  const AG::Curvature_tensor_metric<AG::Torus<Traits>> mc(torus, 0.1);
+  auto run = [&](double width) {
+    Fim<Grid2, AG::Curvature_tensor_metric<AG::Torus<Traits>>, CGAL::Parallel_tag> fim(g, mc);
+    fim.add_source(Vec2(0.1, 0.2));
+    AG::Fim_options<double> o;
+    o.front_width = width;
+    return fim.solve(o);
+  };
+  const auto plain = run(inf), narrow = run(1);
+  expect_same_fixed_point(g, plain, narrow, 1);
+  EXPECT_LT(double(narrow.statistics().node_updates), 0.7 * double(plain.statistics().node_updates));
+}
+
+// In 3D too (a constant tensor, non-causal simplices, 2 labels).
+TEST(FrontWidth, SameFixedPointAsThePlainMethod3d)
+{
+  const Grid3 g({21, 19, 17}, {0.1, 0.11, 0.12}, Vec3(-1, -1, -1));
+  const Constant3 tf(rotated_3(1, 0.3, 0.1));
+  auto run = [&](double width) {
+    Fim<Grid3, Constant3, CGAL::Sequential_tag> fim(g, tf);
+    fim.add_source(Vec3(0.01, 0.02, -0.03), 0);
+    fim.add_source(Vec3(0.6, 0.5, 0.4), 1);
+    AG::Fim_options<double> o;
+    o.front_width = width;
+    return fim.solve(o);
+  };
+  const auto plain = run(inf);
+  for(double width : {0.0, 0.5, 2.0}) expect_same_fixed_point(g, plain, run(width), width);
+}
+
 // ================================================================== 5. periodic wrap
 
 // x periodic on [0, P), P = N h (no seam node), y not periodic. A node source at i0 = 1 (near
@@ -1350,6 +1434,11 @@ TEST(InvalidInput, Options)
     AG::Fim_options<double> p;
     p.number_of_threads = -4;
     AG_EXPECT_INVALID(fim.solve(p), "threads -4");
+    AG::Fim_options<double> q;
+    q.front_width = nan;
+    AG_EXPECT_INVALID(fim.solve(q), "front width nan");
+    q.front_width = -1;
+    AG_EXPECT_INVALID(fim.solve(q), "front width -1");
   }
   // Valid edge values are accepted.
   AG::Fim_options<double> ok;

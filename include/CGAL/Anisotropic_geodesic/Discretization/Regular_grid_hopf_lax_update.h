@@ -350,9 +350,14 @@ public:
       const int i = __builtin_ctz(bits);
       if(constant_) {
         if(v[i] + vcost_[i] < best) best = v[i] + vcost_[i];
-      } else if(v[i] + scale * ynorm_[i] < best) {
-        const FT c = v[i] + CGAL::sqrt(diagonal(gram, i));
-        if(c < best) best = c;
+      } else {
+        // The cost sqrt(y_i^T N y_i) must be below `room`: compared squared, so that the square
+        // root is taken only for a vertex that improves.
+        const FT room = best - v[i];
+        if(room > scale * ynorm_[i]) {
+          const FT d = diagonal(gram, i);
+          if(d < room * room) best = (std::min)(best, FT(v[i] + CGAL::sqrt(d)));
+        }
       }
     }
     // The simplices that contain a changed vertex, as bit sets: each is visited once, in index
@@ -606,16 +611,15 @@ private:
     FT vv[2] = {v[p[0]], v[p[1]]};
     if(!(vv[0] < inf && vv[1] < inf)) return;
     if((std::min)(vv[0], vv[1]) + (constant_ ? pair_lb_[s] : scale * pair_euclid_[s]) >= best) return;
-    FT c;
     if(constant_) {
       const FT* q = &pair_q_[7 * s];
-      if(internal::hopf_lax_simplex<FT, 2>(q, q + 4, q[6], vv, c) && c < best) best = c;
+      internal::hopf_lax_simplex<FT, 2>(q, q + 4, q[6], vv, FT(1), best, best);
       return;
     }
     FT adj[4];
     const FT det = internal::adjugate_gram_2(diagonal(gram, p[0]), off_diagonal(gram, int(s)), diagonal(gram, p[1]), adj);
     if(!(det > FT(0))) return;
-    if(internal::hopf_lax_simplex<FT, 2>(adj, vv, c, det) && c < best) best = c;
+    internal::hopf_lax_simplex<FT, 2>(adj, vv, det, best, best);
   }
 
   // Returns true if the triple's interior solution was accepted: then no edge of it can do better.
@@ -627,19 +631,16 @@ private:
     if(!(vv[0] < inf && vv[1] < inf && vv[2] < inf) ||
        (std::min)({vv[0], vv[1], vv[2]}) + (constant_ ? triple_lb_[s] : scale * triple_euclid_[s]) >= best)
       return false;
-    FT c;
     if(constant_) {
       const FT* q = &triple_q_[13 * s];
-      if(!internal::hopf_lax_simplex<FT, 3>(q, q + 9, q[12], vv, c)) return false;
-    } else {
-      FT gm[9], adj[9];
-      triple_gram(s, gram, gm);
-      const FT det = internal::adjugate_gram_3(gm, adj);
-      if(!(det > FT(0))) return false;
-      if(!internal::hopf_lax_simplex<FT, 3>(adj, vv, c, det)) return false;
+      return internal::hopf_lax_simplex<FT, 3>(q, q + 9, q[12], vv, FT(1), best, best) !=
+             internal::Simplex_solve::rejected;
     }
-    if(c < best) best = c;
-    return true;
+    FT gm[9], adj[9];
+    triple_gram(s, gram, gm);
+    const FT det = internal::adjugate_gram_3(gm, adj);
+    if(!(det > FT(0))) return false;
+    return internal::hopf_lax_simplex<FT, 3>(adj, vv, det, best, best) != internal::Simplex_solve::rejected;
   }
 
   // The full 3 x 3 Gram matrix of triple s (row-major).

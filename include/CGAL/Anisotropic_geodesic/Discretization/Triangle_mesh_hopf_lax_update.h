@@ -244,8 +244,7 @@ public:
       const FT q[4] = {t.q00, t.q01, t.q01, t.q11};
       const FT q1[2] = {FT(t.q00 + t.q01), FT(t.q01 + t.q11)};
       const FT a = q1[0] + q1[1];
-      FT c;
-      if(internal::hopf_lax_simplex<FT, 2>(q, q1, a, vv, c) && c < best) best = c;
+      internal::hopf_lax_simplex<FT, 2>(q, q1, a, vv, FT(1), best, best);
     }
     return best;
   }

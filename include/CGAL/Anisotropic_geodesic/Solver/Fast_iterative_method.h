@@ -180,6 +180,13 @@ private:
       return Local_update(d, m, s);
   }
 
+  // The front window of `Fim_options::front_width`, in distance units.
+  FT front_window(const Fim_options<FT>& o) const
+  {
+    const FT w = o.front_width;
+    return w < std::numeric_limits<FT>::infinity() ? w * FT(update_.max_step_cost()) : w;
+  }
+
   struct Source
   {
     bool is_node;
@@ -219,6 +226,8 @@ private:
     if(!(o.initialization_radius >= FT(0)) || !std::isfinite(CGAL::to_double(o.initialization_radius)))
       throw Invalid_input("initialization radius " + std::to_string(CGAL::to_double(o.initialization_radius)) +
                           " must be finite and >= 0");
+    if(!(o.front_width >= FT(0)))
+      throw Invalid_input("front width " + std::to_string(CGAL::to_double(o.front_width)) + " must be >= 0");
     if(o.number_of_threads < 0)
       throw Invalid_input("number of threads " + std::to_string(o.number_of_threads) + " must be >= 0");
     if(o.region != nullptr && o.region->size() != d_->number_of_slots())
@@ -278,6 +287,7 @@ private:
       std::vector<Message> messages;
       std::vector<std::uint32_t> blocks;
       std::size_t updates = 0;
+      FT min_active = std::numeric_limits<FT>::infinity();  // over the block's waiting active nodes
     };
     std::vector<std::uint32_t> active;
     std::vector<std::pair<Node_index, int>> frozen_entries;  // (node, label) of source values, sorted
@@ -287,12 +297,17 @@ private:
     // simplices a node below the stop distance can depend on neighbours above it. Nodes beyond
     // the stop distance are reported unreached at the end.
     FT cutoff;
+    // The front window (`Fim_options::front_width` times the largest step cost) and the value
+    // above which active nodes wait in this iteration: the smallest value of an active node at
+    // the end of the previous one, plus the window. Both are infinite without a window.
+    FT window, threshold = std::numeric_limits<FT>::infinity();
 
     Run(const Fast_iterative_method& f, const Fim_options<FT>& o)
       : fim(f), opt(o), d(*f.d_), up(f.update_),
         cutoff(o.stop_distance < std::numeric_limits<FT>::infinity()
                    ? o.stop_distance + FT(2 * f.update_.max_step_cost())
-                   : o.stop_distance)
+                   : o.stop_distance),
+        window(f.front_window(o))
     {}
 
     template <class T>
@@ -471,15 +486,15 @@ private:
       if(!(change > FT(0))) return FT(0);
       visit.changed.push_back(n);
       // The stencil is symmetric: the nodes that read n are its stencil vertices. Those whose
-      // value is already below n's can only improve through a non-causal simplex.
+      // value is already below n's can only improve through a non-causal simplex. (Their values
+      // are still those read into `vals`: only n changed since.)
       const FT vn = mv[0];
       for(int i = 0; i < nv; ++i) {
         const Node_index m = ids[i];
         if(m == Discretization::null_node || !updatable(m)) continue;
         const std::size_t nb = Discretization::block_of(m);
-        const FT* dv = (nb == b) ? &next_v[std::size_t(m) * K] : &cur_v[std::size_t(m) * K];
         const int back = up.reverse_index(n, i);
-        if(!(vn < dv[K - 1]) && !up.may_depend_downwind(m, back)) continue;
+        if(!(vn < vals[i * K + K - 1]) && !up.may_depend_downwind(m, back)) continue;
         const std::uint32_t bit = std::uint32_t(1) << back;
         if(nb == b)
           dirty[m] |= bit;
@@ -586,6 +601,9 @@ private:
     void visit_node(Node_index n, std::size_t b, Visit& visit)
     {
       std::uint8_t f = flags[n];
+      // Ahead of the front (above `threshold`) a node is evaluated when its inputs change, but
+      // it does not converge, and tell its dependents, until the front is near.
+      if((f & ACTIVE) && !dirty[n] && next_v[std::size_t(n) * K] > threshold) return;
       Node_index ids[Local_update::max_vertices];
       int nv = 0;
       if(dirty[n] || (f & (ACTIVE | PENDING)) == (ACTIVE | PENDING)) nv = up.gather(n, ids);
@@ -599,6 +617,10 @@ private:
       }
       if(f & ACTIVE) {
         if(!(dec > opt.tolerance)) {  // converged
+          if(next_v[std::size_t(n) * K] > threshold) {  // but ahead of the front: wait
+            set_flags(n, f);
+            return;
+          }
           f &= std::uint8_t(~ACTIVE);
           if(f & PENDING) {
             f &= std::uint8_t(~PENDING);
@@ -646,7 +668,15 @@ private:
             }
         }
       }
-      if(busy()) list_block(b, visit.blocks);
+      if(busy()) {
+        list_block(b, visit.blocks);
+        if(window < inf)
+          for(std::size_t w = 0; w < words; ++w)
+            for(std::uint64_t bits = wb[w]; bits; bits &= bits - 1) {
+              const std::size_t n = first + 64 * w + std::size_t(__builtin_ctzll(bits));
+              if(flags[n] & ACTIVE) visit.min_active = (std::min)(visit.min_active, next_v[n * K]);
+            }
+      }
     }
 
     void commit(const Visit& visit)
@@ -724,16 +754,22 @@ private:
           v.messages.clear();
           v.blocks.clear();
           v.updates = 0;
+          v.min_active = inf;
           process_block(active[i], v);
         });
         // Serial phase: a parallel loop per phase costs more than these copies.
         next_active.clear();
+        FT front = inf;
         for(std::size_t i = 0; i < na; ++i) {
           commit(visits[i]);
           deliver(visits[i]);
           next_active.insert(next_active.end(), visits[i].blocks.begin(), visits[i].blocks.end());
           stats.node_updates += visits[i].updates;
+          front = (std::min)(front, visits[i].min_active);
         }
+        // Every block with an active node is listed, so `front` is the smallest active value:
+        // the node that has it is processed next time, and the solve always advances.
+        threshold = front + window;
         std::sort(next_active.begin(), next_active.end());
         for(std::uint32_t b : next_active) mark[b].store(0, std::memory_order_relaxed);
         stats.block_visits += na;

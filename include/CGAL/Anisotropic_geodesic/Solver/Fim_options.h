@@ -98,6 +98,24 @@ struct Fim_options
   /// One pass (the default) gives the fewest updates per node; more passes need fewer
   /// iterations, which can pay when blocks are many and small.
   int max_block_sweeps = 1;
+  /// How far ahead of the front nodes may converge, in units of the local update's
+  /// `max_step_cost()`: an active node whose value exceeds the smallest value of an active node by
+  /// more than `front_width * max_step_cost()` is still updated when its inputs change, but it
+  /// waits to converge, and to pass its value on, until the front comes within that range.
+  /// Values far ahead of the front are provisional; where a pass over a block runs far ahead (the
+  /// 32 x 32 blocks of 2D grids) they are recomputed several times, and waiting saves those
+  /// updates. The result does not depend on it beyond the tolerance: the order of the updates
+  /// changes, not their fixed point.
+  ///
+  /// Measured on 2 cores with 1000^2 nodes (`bench_parametric`): on the parametric surfaces'
+  /// metrics a width of 1 halves the updates per node and takes 30 to 40% off the solve (torus,
+  /// curvature metric: 3.76 to 1.69 updates per node, 0.55 to 0.31 s; also the face-like surface,
+  /// the difference-curvature and the isotropic metric). It does not pay for a constant tensor
+  /// (the plane at speed ratio 10: 2.9 to 3.5 updates per node), for a tensor that turns fast
+  /// (the swirl of the tests), nor on 3D bands (the sphere: 3.4 to 3.8 with a width of 2), where the
+  /// plain method's front is already tight. Infinity, the default, is the plain Fast Iterative
+  /// Method; must be >= 0.
+  FT front_width = std::numeric_limits<FT>::infinity();
   /// Called after each iteration; return `false` to stop the solve.
   std::function<bool(const Fim_progress&)> progress;
   /// If not null, restricts the solve to the slots `n` with `(*region)[n] != 0` (one entry per

@@ -28,15 +28,25 @@ namespace internal {
 // complement on 3D faces and the 1D update a + h sqrt(N_ii) on edges); the boundary cases
 // are the simplex's faces, which the caller tries separately.
 //
-// Q is given as a full row-major m x m array. Returns false when the minimiser is not
-// interior (or the quadratic has no real root); `out` is then untouched.
-// `q1` holds the row sums of Q and `a` their sum (1^T Q 1); they depend on the simplex and the
-// metric only, so callers with a constant metric precompute them.
-// Q may also be given up to a positive factor r, with `rhs` = r: the equation becomes
-// (v - g 1)^T (r Q) (v - g 1) = r and the acceptance test is unchanged, so a caller can pass the
-// adjugate of the Gram matrix with rhs = its determinant and save the divisions of the inverse.
+// Q is given as a full row-major m x m array. `q1` holds the row sums of Q and `a` their sum
+// (1^T Q 1); they depend on the simplex and the metric only, so callers with a constant metric
+// precompute them. Q may also be given up to a positive factor r, with `rhs` = r: the equation
+// becomes (v - g 1)^T (r Q) (v - g 1) = r and the acceptance test is unchanged, so a caller can
+// pass the adjugate of the Gram matrix with rhs = its determinant and save the divisions of the
+// inverse.
+//
+// The result is `Simplex_solve::rejected` when the minimiser is not interior (or the quadratic
+// has no real root), `not_below` when it is interior but its value is not below `best` (the
+// simplex's faces cannot do better then either), and `below` when the value, written to `out`,
+// is below `best`; `out` is untouched otherwise.
+//
+// With s = sqrt(disc) >= 0 the root is t = (b + s) / a, and each test on t is a comparison of
+// s with a quantity free of s: both tests are made on squares, so that the square root and the
+// division are paid only for a solution that improves `best` (most simplices do not).
+enum class Simplex_solve { rejected, not_below, below };
+
 template <class FT, int m>
-inline bool hopf_lax_simplex(const FT* Q, const FT* q1, FT a, const FT* v, FT& out, FT rhs = FT(1))
+inline Simplex_solve hopf_lax_simplex(const FT* Q, const FT* q1, FT a, const FT* v, FT rhs, FT best, FT& out)
 {
   FT vmin = v[0];
   for(int i = 1; i < m; ++i)
@@ -57,18 +67,31 @@ inline bool hopf_lax_simplex(const FT* Q, const FT* q1, FT a, const FT* v, FT& o
   // a t^2 - 2 b t + c = 0
   const FT disc = b * b - a * c;
   if(!(disc >= FT(0)) || !(a > FT(0)))
-    return false;
-  const FT t = (b + CGAL::sqrt(disc)) / a;
-  for(int i = 0; i < m; ++i)
-    if(t * q1[i] - qw[i] < FT(0))
-      return false;
-  out = vmin + t;
-  return true;
+    return Simplex_solve::rejected;
+  // Interior: t q1_i >= qw_i for all i, i.e. s q1_i >= r_i = a qw_i - b q1_i. (One branch for
+  // all i: the outcome is hard to predict.)
+  bool interior = true;
+  for(int i = 0; i < m; ++i) {
+    const FT r = a * qw[i] - b * q1[i];
+    const FT sq = disc * (q1[i] * q1[i]), rr = r * r;
+    interior &= q1[i] > FT(0) ? (r <= FT(0)) | (sq >= rr) : (r <= FT(0)) & (sq <= rr);
+  }
+  if(!interior)
+    return Simplex_solve::rejected;
+  // Below best: t < best - vmin, i.e. s < R = a (best - vmin) - b.
+  const FT R = a * (best - vmin) - b;
+  if(!(R > FT(0)) || !(disc < R * R))
+    return Simplex_solve::not_below;
+  const FT g = vmin + (b + CGAL::sqrt(disc)) / a;
+  if(!(g < best))  // (rounding)
+    return Simplex_solve::not_below;
+  out = g;
+  return Simplex_solve::below;
 }
 
 // The same with the row sums computed here.
 template <class FT, int m>
-inline bool hopf_lax_simplex(const FT* Q, const FT* v, FT& out, FT rhs = FT(1))
+inline Simplex_solve hopf_lax_simplex(const FT* Q, const FT* v, FT rhs, FT best, FT& out)
 {
   FT q1[m], a(0);
   for(int i = 0; i < m; ++i) {
@@ -78,7 +101,7 @@ inline bool hopf_lax_simplex(const FT* Q, const FT* v, FT& out, FT rhs = FT(1))
     q1[i] = s1;
     a += s1;
   }
-  return hopf_lax_simplex<FT, m>(Q, q1, a, v, out, rhs);
+  return hopf_lax_simplex<FT, m>(Q, q1, a, v, rhs, best, out);
 }
 
 // Inverse of a symmetric positive definite 2x2 or 3x3 Gram matrix, full row-major storage.
