@@ -6,7 +6,7 @@
 //   build/bin/bench_parametric
 //
 // Counters: nodes/s (throughput of metric + solve), metric_ms (the metric alone), updates/node.
-// Each case runs with the plain method and with `Fim_options::front_width = 1`.
+// Some cases also run with the plain method (`Fim_options::front_width` infinite).
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
@@ -20,6 +20,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <limits>
 
 namespace AG = CGAL::Anisotropic_geodesic;
 typedef AG::Anisotropic_geodesic_traits<CGAL::Simple_cartesian<double>> Traits;
@@ -36,7 +37,7 @@ void solve_mc(benchmark::State& state, const Surface& surface, Grid::Coordinates
   typedef AG::Fast_iterative_method<Grid, AG::Curvature_tensor_metric<Surface>, ConcurrencyTag> Fim;
   AG::Fim_options<double> o;
   o.number_of_threads = int(state.range(1));
-  if(state.range(2) > 0) o.front_width = double(state.range(2));
+  if(state.range(2) > 0) o.front_width = std::numeric_limits<double>::infinity();
   double metric_seconds = 0, updates = 0;
   for(auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -68,8 +69,8 @@ void Face_MC(benchmark::State& state)
 
 } // namespace
 
-// Arguments: nodes per axis, threads (1: sequential), `Fim_options::front_width` (0: the default,
-// the plain method; 1: the width that halves the updates on these metrics).
+// Arguments: nodes per axis, threads (1: sequential), 0 for the default `Fim_options::front_width`
+// (the metric's, 1) or 1 for the plain method (infinite width), for comparison.
 // The targets (issue 3) are for 2 cores: {100, 2, *} and {1000, 2, *}.
 #define AG_PARAMETRIC_ARGS                                                                          \
   Args({100, 1, 0})->Args({100, 2, 0})->Args({100, 2, 1})->Args({1000, 1, 0})->Args({1000, 2, 0})-> \

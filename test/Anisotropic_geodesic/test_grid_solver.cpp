@@ -942,7 +942,7 @@ TEST(FrontWidth, SameFixedPointAsThePlainMethod2dWithLabels)
 }
 
 // The documented gain: on a parametric surface's curvature metric a width of 1 halves the updates
-// (measured 3.42 to 1.76 updates per node on this 200^2 torus).
+// (measured 3.42 to 1.76 updates per node on this 200^2 torus). It is that metric's default.
 TEST(FrontWidth, SavesUpdatesOnTheTorusCurvatureMetric)
 {
   const AG::Torus<Traits> torus(2, 1);
@@ -955,9 +955,11 @@ TEST(FrontWidth, SavesUpdatesOnTheTorusCurvatureMetric)
     o.front_width = width;
     return fim.solve(o);
   };
-  const auto plain = run(inf), narrow = run(1);
+  const auto plain = run(inf), narrow = run(1), by_default = run(-1);
   expect_same_fixed_point(g, plain, narrow, 1);
   EXPECT_LT(double(narrow.statistics().node_updates), 0.7 * double(plain.statistics().node_updates));
+  EXPECT_EQ(by_default.statistics().node_updates, narrow.statistics().node_updates);
+  expect_same_fields(g, narrow, by_default, "default vs width 1");
 }
 
 // In 3D too (a constant tensor, non-causal simplices, 2 labels).
@@ -975,6 +977,8 @@ TEST(FrontWidth, SameFixedPointAsThePlainMethod3d)
   };
   const auto plain = run(inf);
   for(double width : {0.0, 0.5, 2.0}) expect_same_fixed_point(g, plain, run(width), width);
+  // A field without a default width (here a constant one) is solved by the plain method.
+  EXPECT_EQ(run(-1).statistics().node_updates, plain.statistics().node_updates);
 }
 
 // ================================================================== 5. periodic wrap
@@ -1436,9 +1440,7 @@ TEST(InvalidInput, Options)
     AG_EXPECT_INVALID(fim.solve(p), "threads -4");
     AG::Fim_options<double> q;
     q.front_width = nan;
-    AG_EXPECT_INVALID(fim.solve(q), "front width nan");
-    q.front_width = -1;
-    AG_EXPECT_INVALID(fim.solve(q), "front width -1");
+    AG_EXPECT_INVALID(fim.solve(q), "front width is NaN");
   }
   // Valid edge values are accepted.
   AG::Fim_options<double> ok;

@@ -57,6 +57,13 @@ public:
   */
   static constexpr bool is_constant = unspecified_value;
 
+  /*!
+  The `Fim_options::front_width` that `Fast_iterative_method` uses for this field when the
+  option is left at its default (negative). Optional: without it the default is infinity (the
+  plain method). The parametric surfaces' metrics set 1, measured to halve the updates per node.
+  */
+  static constexpr double default_front_width = unspecified_value;
+
   /// @}
 
   /// \name Operations

@@ -11,6 +11,7 @@
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/internal/hopf_lax_simplex.h>
+#include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
 #include <CGAL/Anisotropic_geodesic/internal/symmetric_tensor.h>
 
 #include <CGAL/number_utils.h>
@@ -252,12 +253,14 @@ public:
             count += g.is_node(Node_index(b * Discretization::block_size + l)) ? 1 : 0;
           first_record[b + 1] = first_record[b] + count;
         }
-        record_of_.resize(g.number_of_slots());
+        internal::resize_large(record_of_, g.number_of_slots());
       }
       // (Node_data's constructor leaves it uninitialised: the threads below write each record
       // first, so its pages are also mapped by them, not by this thread.)
-      data_.resize(compact ? g.number_of_nodes() : g.number_of_slots());
-      std::vector<double> block_step(nblocks, 0.0);
+      internal::resize_large(data_, compact ? g.number_of_nodes() : g.number_of_slots());
+      // (Filled with assign(): the sized constructor here draws a false -Wfree-nonheap-object from GCC 12.)
+      std::vector<double> block_step;
+      block_step.assign(nblocks, 0.0);
       for_each_block<ConcurrencyTag>(nblocks, [&](std::size_t b) {
         const Node_index first = Node_index(b * Discretization::block_size);
         const Node_index last = Node_index(first + Discretization::block_size);

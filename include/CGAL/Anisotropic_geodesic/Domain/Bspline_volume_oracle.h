@@ -11,6 +11,7 @@
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/IO/Volume_image.h>
 #include <CGAL/Anisotropic_geodesic/internal/cubic_bspline.h>
+#include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -324,7 +325,11 @@ private:
   template <class ImageFT, class Value>
   void build_coefficients(const Volume_image<ImageFT, Value>& image)
   {
-    std::vector<double> c(image.values().begin(), image.values().end());
+    // (Large arrays, written at once: in huge pages where the system gives them, see large_arrays.h.)
+    std::vector<double> c;
+    c.reserve(image.values().size());
+    internal::advise_huge_pages(c.data(), image.values().size() * sizeof(double));
+    c.assign(image.values().begin(), image.values().end());
     const std::size_t dims[3] = {n_[0], n_[1], n_[2]};
     if(options_.smoothing_sigma > 0) {
       for(int a = 0; a < 3; ++a) {
@@ -345,7 +350,8 @@ private:
     stride_[0] = 1;
     stride_[1] = p[0];
     stride_[2] = p[0] * p[1];
-    auto coef = std::make_shared<std::vector<Coefficient>>(p[0] * p[1] * p[2], Coefficient(0));
+    auto coef = std::make_shared<std::vector<Coefficient>>();
+    internal::assign_large(*coef, p[0] * p[1] * p[2], Coefficient(0));
     const std::size_t si0 = std::size_t(internal::mirror_index(-1, std::ptrdiff_t(n_[0])));
     const std::size_t si1 = std::size_t(internal::mirror_index(std::ptrdiff_t(n_[0]), std::ptrdiff_t(n_[0])));
     for(std::size_t k = 0; k < p[2]; ++k) {

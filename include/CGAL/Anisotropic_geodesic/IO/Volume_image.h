@@ -9,6 +9,7 @@
 #include <CGAL/number_utils.h>
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -86,7 +87,7 @@ public:
     : dims_(dims), spacing_(spacing), origin_(origin), direction_(direction)
   {
     validate_geometry();
-    values_.assign(dims_[0] * dims_[1] * dims_[2], fill);
+    internal::assign_large(values_, dims_[0] * dims_[1] * dims_[2], fill);
   }
 
   /*!

@@ -178,6 +178,9 @@ public:
   typedef Eigen::Matrix<FT, 2, 1> Coordinates;
   /// The field varies from node to node.
   static constexpr bool is_constant = false;
+  /// The default `Fim_options::front_width` of `Fast_iterative_method` for this metric: on the
+  /// grids of parametric surfaces a width of 1 halves the updates per node (see `Fim_options`).
+  static constexpr double default_front_width = 1;
 
   /// Creates the metric of `s` (copied).
   explicit Isotropic_surface_metric(const Surface& s) : s_(s) {}
@@ -221,6 +224,9 @@ public:
   typedef Eigen::Matrix<FT, 2, 1> Coordinates;
   /// The field varies from node to node.
   static constexpr bool is_constant = false;
+  /// The default `Fim_options::front_width` of `Fast_iterative_method` for this metric: on the
+  /// grids of parametric surfaces a width of 1 halves the updates per node (see `Fim_options`).
+  static constexpr double default_front_width = 1;
 
   /// Creates the metric of `s` (copied) with offset `delta` (absolute) and exponent `p`.
   /// \throws Invalid_input naming `delta` or `p` unless both are finite and positive.

@@ -201,6 +201,9 @@ public:
 
   /// The field varies from node to node.
   static constexpr bool is_constant = false;
+  /// The default `Fim_options::front_width` of `Fast_iterative_method` for this metric: on the
+  /// grids of parametric surfaces a width of 1 halves the updates per node (see `Fim_options`).
+  static constexpr double default_front_width = 1;
 
   /*!
   Computes the metric of surface `s` (copied) at every node of `grid` (which must outlive the

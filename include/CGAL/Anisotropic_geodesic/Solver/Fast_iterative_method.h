@@ -10,6 +10,7 @@
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fim_options.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
@@ -180,10 +181,22 @@ private:
       return Local_update(d, m, s);
   }
 
+  // The tensor field's default front width, if it has one (the concept does not require it).
+  template <class F, class = void>
+  struct Default_front_width
+  {
+    static double value() { return std::numeric_limits<double>::infinity(); }
+  };
+  template <class F>
+  struct Default_front_width<F, std::void_t<decltype(F::default_front_width)>>
+  {
+    static double value() { return double(F::default_front_width); }
+  };
+
   // The front window of `Fim_options::front_width`, in distance units.
   FT front_window(const Fim_options<FT>& o) const
   {
-    const FT w = o.front_width;
+    const FT w = o.front_width < FT(0) ? FT(Default_front_width<TensorField>::value()) : o.front_width;
     return w < std::numeric_limits<FT>::infinity() ? w * FT(update_.max_step_cost()) : w;
   }
 
@@ -226,8 +239,8 @@ private:
     if(!(o.initialization_radius >= FT(0)) || !std::isfinite(CGAL::to_double(o.initialization_radius)))
       throw Invalid_input("initialization radius " + std::to_string(CGAL::to_double(o.initialization_radius)) +
                           " must be finite and >= 0");
-    if(!(o.front_width >= FT(0)))
-      throw Invalid_input("front width " + std::to_string(CGAL::to_double(o.front_width)) + " must be >= 0");
+    if(std::isnan(CGAL::to_double(o.front_width)))
+      throw Invalid_input("front width is NaN");
     if(o.number_of_threads < 0)
       throw Invalid_input("number of threads " + std::to_string(o.number_of_threads) + " must be >= 0");
     if(o.region != nullptr && o.region->size() != d_->number_of_slots())
@@ -328,14 +341,15 @@ private:
       nblocks = d.number_of_blocks();
       single = (K == 1 && labels.size() == 1);
       single_label = labels.front();
-      cur_v.assign(slots * K, inf);
-      if(!single) cur_l.assign(slots * K, -1);
-      state.assign(slots, ABSENT);
+      // (Large arrays, written at once: in huge pages where the system gives them, see large_arrays.h.)
+      internal::assign_large(cur_v, slots * K, inf);
+      if(!single) internal::assign_large(cur_l, slots * K, std::int32_t(-1));
+      internal::assign_large(state, slots, std::uint8_t(ABSENT));
       const std::uint8_t* region = opt.region ? opt.region->data() : nullptr;
       for(std::size_t n = 0; n < slots; ++n)
         if(d.is_node(Node_index(n)) && (region == nullptr || region[n] != 0)) state[n] = FREE;
-      flags.assign(slots, 0);
-      dirty.assign(slots, 0);
+      internal::assign_large(flags, slots, std::uint8_t(0));
+      internal::assign_large(dirty, slots, std::uint32_t(0));
       work.assign(nblocks * words, 0);
       zero_atomics(mark, nblocks);
 
@@ -374,8 +388,8 @@ private:
       std::sort(frozen_entries.begin(), frozen_entries.end());
       stats.nodes = d.number_of_nodes();
       stats.label_slots = K;
-      next_v = cur_v;
-      next_l = cur_l;
+      next_v = internal::copy_large(cur_v);
+      next_l = internal::copy_large(cur_l);
       Node_index ids[Local_update::max_vertices];
       for(Node_index n : frozen) {
         const int nv = up.gather(n, ids);
@@ -789,8 +803,11 @@ private:
     Field result(Fim_statistics st)
     {
       // One slot: hand the value array over instead of copying it.
-      std::vector<FT> values = K == 1 ? std::move(cur_v) : std::vector<FT>(slots, inf);
-      std::vector<std::int32_t> labels(slots, -1);
+      std::vector<FT> values;
+      if(K == 1) values = std::move(cur_v);
+      else internal::assign_large(values, slots, inf);
+      std::vector<std::int32_t> labels;
+      internal::assign_large(labels, slots, std::int32_t(-1));
       std::size_t reached = 0;
       for(std::size_t n = 0; n < slots; ++n) {
         if(K > 1) values[n] = cur_v[n * K];

@@ -113,9 +113,12 @@ struct Fim_options
   /// the difference-curvature and the isotropic metric). It does not pay for a constant tensor
   /// (the plane at speed ratio 10: 2.9 to 3.5 updates per node), for a tensor that turns fast
   /// (the swirl of the tests), nor on 3D bands (the sphere: 3.4 to 3.8 with a width of 2), where the
-  /// plain method's front is already tight. Infinity, the default, is the plain Fast Iterative
-  /// Method; must be >= 0.
-  FT front_width = std::numeric_limits<FT>::infinity();
+  /// plain method's front is already tight. Infinity is the plain Fast Iterative Method. A
+  /// negative value (the default) takes the tensor field's `default_front_width` if it has one
+  /// (1 for the parametric surfaces' metrics `Curvature_tensor_metric`,
+  /// `Difference_curvature_tensor_metric` and `Isotropic_surface_metric`), else infinity. NaN is
+  /// an error.
+  FT front_width = FT(-1);
   /// Called after each iteration; return `false` to stop the solve.
   std::function<bool(const Fim_progress&)> progress;
   /// If not null, restricts the solve to the slots `n` with `(*region)[n] != 0` (one entry per

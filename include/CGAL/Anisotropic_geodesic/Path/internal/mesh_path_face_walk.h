@@ -408,14 +408,16 @@ private:
   {
     const FT tol = rate_tolerance(db);
     int best = -1;
+    FT tbest(0);  // (a local: GCC cannot see that `t` is read only once written)
     for(int i = 0; i < 3; ++i) {
       if(!(b[i] > FT(0)) || !(db[i] < -tol)) continue;
       const FT ti = -b[i] / db[i];
-      if(best < 0 || ti < t) {
+      if(best < 0 || ti < tbest) {
         best = i;
-        t = ti;
+        tbest = ti;
       }
     }
+    if(best >= 0) t = tbest;
     return best;
   }
 
