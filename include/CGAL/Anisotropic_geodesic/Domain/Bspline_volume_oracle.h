@@ -327,9 +327,7 @@ private:
   {
     // (Large arrays, written at once: in huge pages where the system gives them, see large_arrays.h.)
     std::vector<double> c;
-    c.reserve(image.values().size());
-    internal::advise_huge_pages(c.data(), image.values().size() * sizeof(double));
-    c.assign(image.values().begin(), image.values().end());
+    internal::assign_large(c, image.values().begin(), image.values().end(), image.values().size());
     const std::size_t dims[3] = {n_[0], n_[1], n_[2]};
     if(options_.smoothing_sigma > 0) {
       for(int a = 0; a < 3; ++a) {

@@ -64,14 +64,23 @@ void resize_large(std::vector<T, A>& v, std::size_t n)
   v.resize(n);
 }
 
+// v = the elements of [first, last) (a forward range of n elements), in fresh storage that asks
+// for huge pages before it is first written.
+template <class T, class A, class Iterator>
+void assign_large(std::vector<T, A>& v, Iterator first, Iterator last, std::size_t n)
+{
+  std::vector<T, A>().swap(v);
+  v.reserve(n);
+  advise_huge_pages(v.data(), n * sizeof(T));
+  v.assign(first, last);
+}
+
 // A copy of `src` in storage that asks for huge pages.
 template <class T, class A>
 std::vector<T, A> copy_large(const std::vector<T, A>& src)
 {
   std::vector<T, A> v;
-  v.reserve(src.size());
-  advise_huge_pages(v.data(), src.size() * sizeof(T));
-  v.assign(src.begin(), src.end());
+  assign_large(v, src.begin(), src.end(), src.size());
   return v;
 }
 
