@@ -566,10 +566,14 @@ double golden(const std::function<double(double)>& f)
   return (std::min)({f(lo), f(hi), f1, f2});
 }
 
+// Only the simplices (and single vertices) for which `counts(vertex ids)` holds are minimised over.
 template <int D>
 double brute_force_hopf_lax(const AG::Grid_stencil<D>& s, const std::array<double, D>& h,
-                            const Eigen::Matrix<double, D, D>& m, const std::vector<double>& v)
+                            const Eigen::Matrix<double, D, D>& m, const std::vector<double>& v,
+                            const std::function<bool(std::initializer_list<int>)>& counts =
+                                [](std::initializer_list<int>) { return true; })
 {
+  double best = inf;
   typedef Eigen::Matrix<double, D, 1> V;
   const Eigen::Matrix<double, D, D> n = m.inverse();
   auto y = [&](int i) {
@@ -578,18 +582,17 @@ double brute_force_hopf_lax(const AG::Grid_stencil<D>& s, const std::array<doubl
     return r;
   };
   auto cost = [&](const V& d) { return std::sqrt(d.dot(n * d)); };
-  double best = inf;
   for(std::size_t i = 0; i < s.vertices.size(); ++i)
-    if(v[i] < inf) best = (std::min)(best, v[i] + cost(y(int(i))));
+    if(v[i] < inf && counts({int(i)})) best = (std::min)(best, v[i] + cost(y(int(i))));
   for(const auto& p : s.pairs) {
-    if(!(v[p[0]] < inf && v[p[1]] < inf)) continue;
+    if(!(v[p[0]] < inf && v[p[1]] < inf) || !counts({p[0], p[1]})) continue;
     best = (std::min)(best, golden([&](double t) {
       return (1 - t) * v[p[0]] + t * v[p[1]] + cost((1 - t) * y(p[0]) + t * y(p[1]));
     }));
   }
   if constexpr(D == 3) {
     for(const auto& t3 : s.triples) {
-      if(!(v[t3[0]] < inf && v[t3[1]] < inf && v[t3[2]] < inf)) continue;
+      if(!(v[t3[0]] < inf && v[t3[1]] < inf && v[t3[2]] < inf) || !counts({t3[0], t3[1], t3[2]})) continue;
       // lambda = (1 - s, s (1 - t), s t): the triangle as a square, convex in t for fixed s
       // and its minimum over t convex in s.
       best = (std::min)(best, golden([&](double a) {
@@ -603,16 +606,29 @@ double brute_force_hopf_lax(const AG::Grid_stencil<D>& s, const std::array<doubl
   return best;
 }
 
+// The same tensor through a constant field (precomputed simplex tables) and through a functor
+// field (per-node tensors: Gram entries, their distance bounds and the skip filters of 3D).
+// Every fourth trial uses a metric that is slow along a grid axis (the case of the implicit
+// metric across level sets, where the bounds from the cube's face planes prune most), and
+// half the trials pass a subset of changed vertices with a `best` that accounts for the other
+// simplices (the contract of `evaluate`) and is capped further.
 template <int D>
 void check_against_brute_force(const AG::Grid_stencil<D>& s, int trials, unsigned seed)
 {
   SCOPED_TRACE("stencil " + s.name);
   typedef AG::Regular_grid<Traits, D> G;
   typedef AG::Constant_tensor_field<Traits, D> F;
+  typedef Eigen::Matrix<double, D, D> Mat;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> val(0, 1), sp(0.05, 0.2), coin(0, 1);
   for(int trial = 0; trial < trials; ++trial) {
-    const Eigen::Matrix<double, D, D> m = random_spd<D>(rng, 0.05, 2.0);
+    Mat m = random_spd<D>(rng, 0.05, 2.0);
+    if(trial % 4 == 3) {
+      const Mat r = random_spd<D>(rng, 0.9, 1.1);  // a slight tilt of the axes
+      Eigen::Matrix<double, D, 1> ev = Eigen::Matrix<double, D, 1>::Constant(1.0);
+      ev[trial % D] = 0.01;
+      m = r * Mat(ev.asDiagonal()) * r.transpose();
+    }
     std::array<double, D> h;
     typename G::Grid_index sizes, centre;
     for(int a = 0; a < D; ++a) { h[a] = sp(rng); sizes[a] = 7; centre[a] = 3; }
@@ -628,11 +644,30 @@ void check_against_brute_force(const AG::Grid_stencil<D>& s, int trials, unsigne
       for(int a = 0; a < D; ++a) lin += w[a] * s.vertices[i][a] * h[a];
       v[i] = coin(rng) < 0.1 ? inf : lin + 0.05 * val(rng);
     }
+    const auto field = AG::make_tensor_field<Traits, D>([m](const Eigen::Matrix<double, D, 1>&) { return m; });
+    const AG::Hopf_lax_update<G, decltype(field)> upf(g, field, s);
     const double expected = brute_force_hopf_lax<D>(s, h, m, v);
-    const double got = up.evaluate(g.node(centre), v.data(), inf);
     // The closed-form simplex solve against a numerical minimisation converged to ~1e-13 in
     // lambda (the value is flat at the minimum: error ~1e-14): 1e-10 absolute.
-    EXPECT_NEAR(got, expected, 1e-10) << "trial " << trial;
+    EXPECT_NEAR(up.evaluate(g.node(centre), v.data(), inf), expected, 1e-10) << "trial " << trial;
+    EXPECT_NEAR(upf.evaluate(g.node(centre), v.data(), inf), expected, 1e-10) << "trial " << trial;
+    if(trial % 2 == 1) {
+      // A random half of the vertices changed; `best`: the simplices without a changed vertex,
+      // capped at a value between the smallest vertex value and the full result (or above it).
+      std::uint32_t changed = 0;
+      for(std::size_t i = 0; i < v.size(); ++i)
+        if(coin(rng) < 0.5) changed |= std::uint32_t(1) << i;
+      const double vmin = *std::min_element(v.begin(), v.end());
+      const double cap = vmin + (0.5 + 0.6 * val(rng)) * (expected - vmin);
+      const double best = (std::min)(cap, brute_force_hopf_lax<D>(s, h, m, v, [&](std::initializer_list<int> ids) {
+        for(int i : ids)
+          if((changed >> i) & 1u) return false;
+        return true;
+      }));
+      const double part = (std::min)(cap, expected);
+      EXPECT_NEAR(up.evaluate(g.node(centre), v.data(), best, changed), part, 1e-10) << "trial " << trial;
+      EXPECT_NEAR(upf.evaluate(g.node(centre), v.data(), best, changed), part, 1e-10) << "trial " << trial;
+    }
   }
 }
 
@@ -646,7 +681,7 @@ TEST(HopfLaxUpdate, MatchesBruteForceHopfLax2d)
 TEST(HopfLaxUpdate, MatchesBruteForceHopfLax3d)
 {
   check_against_brute_force<3>(AG::axis_stencil<3>(), 60, 4);
-  check_against_brute_force<3>(AG::box_stencil<3>(), 15, 5);
+  check_against_brute_force<3>(AG::box_stencil<3>(), 24, 5);
 }
 
 TEST(HopfLaxUpdate, DualTensorAndDistance)

@@ -193,6 +193,12 @@ public:
       pair_euclid_.push_back(FT(1 - 1e-9) * segment_distance(y_[p[0]], y_[p[1]]));
     for(const auto& t : stencil_.triples)
       triple_euclid_.push_back(FT(1 - 1e-9) * plane_distance(t));
+    min_pair_euclid_ = smallest(pair_euclid_);
+    min_triple_euclid_ = smallest(triple_euclid_);
+    for(const auto& p : stencil_.pairs) pair_axis_.push_back(axis_offsets(p));
+    for(const auto& t : stencil_.triples) triple_axis_.push_back(axis_offsets(t));
+    min_pair_axis_ = smallest_separation(pair_axis_);
+    min_triple_axis_ = smallest_separation(triple_axis_);
     border_code_.assign(Discretization::block_size * std::size_t(nv), 0);
     border_local_.assign(Discretization::block_size * std::size_t(nv), 0);
     for(std::size_t l = 0; l < Discretization::block_size; ++l) {
@@ -238,6 +244,8 @@ public:
       const_data_.scale = FT(1) / CGAL::sqrt(FT(lmax));
       max_step_ = longest / std::sqrt(lmin);
       build_constant_tables();
+      min_pair_lb_ = smallest(pair_lb_);
+      min_triple_lb_ = smallest(triple_lb_);
       const_data_.mask = noncausal_vertices(const_data_.n);
     } else {
       const std::size_t nblocks = g.number_of_blocks();
@@ -373,19 +381,41 @@ public:
         if constexpr(D == 3) triples[w] |= vertex_triples_[i][w];
       }
     }
-    // Triples first (3D): an accepted triple is the minimum over its closed triangle, so its
-    // edges need no evaluation.
+    Bound bound{scale, {}};
     if constexpr(D == 3) {
+      // In 3D a simplex is visited only if one of its values is below `best` minus the smallest
+      // distance bound of all simplices: 40% of those with a changed vertex, found without a
+      // branch for each of the others, and the planes of the faces give sharper bounds. (In 2D,
+      // with few simplices per node, both cost more than they save.)
+      if(!constant_) axis_factors(nd.n, bound.r);
+      const int nv = int(y_.size());
+      auto keep_reaching = [&](Bits& set, const std::vector<Bits>& of_vertex, FT lowest_bound) {
+        const FT below = best - lowest_bound;
+        std::uint32_t low = 0;
+        for(int i = 0; i < nv; ++i) low |= std::uint32_t(v[i] < below) << i;
+        Bits reach{0, 0};
+        for(std::uint32_t bits = low; bits; bits &= bits - 1) {
+          const int i = __builtin_ctz(bits);
+          reach[0] |= of_vertex[i][0];
+          reach[1] |= of_vertex[i][1];
+        }
+        set[0] &= reach[0];
+        set[1] &= reach[1];
+      };
+      // Triples first: an accepted triple is the minimum over its closed triangle, so its edges
+      // need no evaluation.
+      keep_reaching(triples, vertex_triples_, constant_ ? min_triple_lb_ : lowest(bound, min_triple_euclid_, min_triple_axis_));
       for(int w = 0; w < 2; ++w)
         for(std::uint64_t b = triples[w]; b; b &= b - 1) {
           const std::size_t t = std::size_t(64 * w + __builtin_ctzll(b));
-          if(evaluate_triple(t, gram, scale, v, best))
+          if(evaluate_triple(t, gram, bound, v, best))
             for(int e : triple_pairs_[t]) pairs[e >> 6] &= ~(std::uint64_t(1) << (e & 63));
         }
+      keep_reaching(pairs, vertex_pairs_, constant_ ? min_pair_lb_ : lowest(bound, min_pair_euclid_, min_pair_axis_));
     }
     for(int w = 0; w < 2; ++w)
       for(std::uint64_t b = pairs[w]; b; b &= b - 1)
-        evaluate_pair(std::size_t(64 * w + __builtin_ctzll(b)), gram, scale, v, best);
+        evaluate_pair(std::size_t(64 * w + __builtin_ctzll(b)), gram, bound, v, best);
     return best;
   }
 
@@ -432,6 +462,19 @@ public:
 
 private:
   typedef internal::Packed_symmetric<FT, D> Packed;
+
+  // Lower bounds of the N-distance from x to a simplex of a node: `scale` = sqrt(lambda_min(N))
+  // times the Euclidean distance, and the distance to a plane x_a = c that separates the simplex
+  // from x: c / sqrt(M_aa) with M = N^-1 (the smallest N-norm on that plane), r[a] = 1 / sqrt(M_aa).
+  // The second is much sharper where M is small along axis a (where motion along a is slow, as
+  // across the level sets with the implicit metric).
+  struct Bound
+  {
+    FT scale;
+    FT r[D];
+  };
+
+  typedef std::array<FT, D> Axis_offsets;  // per axis: c with every vertex at x_a >= c > 0 (or <= -c); 0 if none
 
   // What the update reads of a node, in one record: the dual tensor N = M^-1, the bound
   // sqrt(lambda_min(N)) of its costs per unit length and its non-causal vertices.
@@ -607,13 +650,13 @@ private:
 
   // A simplex cannot give less than its smallest value plus its distance from x, which is at
   // least sqrt(lambda_min(N)) times its Euclidean distance: those that cannot improve are skipped.
-  void evaluate_pair(std::size_t s, Gram& gram, FT scale, const FT* v, FT& best) const
+  void evaluate_pair(std::size_t s, Gram& gram, const Bound& bound, const FT* v, FT& best) const
   {
     const FT inf = std::numeric_limits<FT>::infinity();
     const auto& p = stencil_.pairs[s];
     FT vv[2] = {v[p[0]], v[p[1]]};
     if(!(vv[0] < inf && vv[1] < inf)) return;
-    if((std::min)(vv[0], vv[1]) + (constant_ ? pair_lb_[s] : scale * pair_euclid_[s]) >= best) return;
+    if((std::min)(vv[0], vv[1]) + (constant_ ? pair_lb_[s] : distance_bound(bound, pair_euclid_[s], pair_axis_[s])) >= best) return;
     if(constant_) {
       const FT* q = &pair_q_[7 * s];
       internal::hopf_lax_simplex<FT, 2>(q, q + 4, q[6], vv, FT(1), best, best);
@@ -626,13 +669,13 @@ private:
   }
 
   // Returns true if the triple's interior solution was accepted: then no edge of it can do better.
-  bool evaluate_triple(std::size_t s, Gram& gram, FT scale, const FT* v, FT& best) const
+  bool evaluate_triple(std::size_t s, Gram& gram, const Bound& bound, const FT* v, FT& best) const
   {
     const FT inf = std::numeric_limits<FT>::infinity();
     const auto& t = stencil_.triples[s];
     FT vv[3] = {v[t[0]], v[t[1]], v[t[2]]};
     if(!(vv[0] < inf && vv[1] < inf && vv[2] < inf) ||
-       (std::min)({vv[0], vv[1], vv[2]}) + (constant_ ? triple_lb_[s] : scale * triple_euclid_[s]) >= best)
+       (std::min)({vv[0], vv[1], vv[2]}) + (constant_ ? triple_lb_[s] : distance_bound(bound, triple_euclid_[s], triple_axis_[s])) >= best)
       return false;
     if(constant_) {
       const FT* q = &triple_q_[13 * s];
@@ -689,6 +732,67 @@ private:
     return mask;
   }
 
+  static void axis_factors(const Packed& n, FT* r)
+  {
+    if constexpr(D == 2) {
+      const FT det = n[0] * n[2] - n[1] * n[1];
+      r[0] = CGAL::sqrt(det / n[2]);
+      r[1] = CGAL::sqrt(det / n[0]);
+    } else {
+      const FT c0 = n[3] * n[5] - n[4] * n[4], c1 = n[0] * n[5] - n[2] * n[2], c2 = n[0] * n[3] - n[1] * n[1];
+      const FT det = n[0] * c0 + n[1] * (n[4] * n[2] - n[1] * n[5]) + n[2] * (n[1] * n[4] - n[3] * n[2]);
+      r[0] = CGAL::sqrt(det / c0);
+      r[1] = CGAL::sqrt(det / c1);
+      r[2] = CGAL::sqrt(det / c2);
+    }
+  }
+
+  static FT distance_bound(const Bound& b, FT euclid, const Axis_offsets& c)
+  {
+    FT d = b.scale * euclid;
+    if constexpr(D == 3)
+      for(int a = 0; a < D; ++a) d = (std::max)(d, c[a] * b.r[a]);
+    return d;
+  }
+
+  // A lower bound of distance_bound over a set of simplices, from the smallest Euclidean distance
+  // and the smallest separating offset (0 if some simplex has none).
+  static FT lowest(const Bound& b, FT euclid, FT axis)
+  {
+    FT r = b.r[0];
+    for(int a = 1; a < D; ++a) r = (std::min)(r, b.r[a]);
+    return (std::max)(b.scale * euclid, axis * r);
+  }
+
+  template <std::size_t m>
+  Axis_offsets axis_offsets(const std::array<int, m>& simplex) const
+  {
+    Axis_offsets c;
+    for(int a = 0; a < D; ++a) {
+      int lo = 1 << 20, hi = -(1 << 20);
+      for(int i : simplex) {
+        lo = (std::min)(lo, stencil_.vertices[i][a]);
+        hi = (std::max)(hi, stencil_.vertices[i][a]);
+      }
+      const int k = lo > 0 ? lo : (hi < 0 ? -hi : 0);
+      c[a] = FT(1 - 1e-9) * FT(k) * grid_->spacing()[a];
+    }
+    return c;
+  }
+
+  static FT smallest_separation(const std::vector<Axis_offsets>& cs)
+  {
+    FT r = cs.empty() ? FT(0) : std::numeric_limits<FT>::infinity();
+    for(const auto& c : cs) r = (std::min)(r, *std::max_element(c.begin(), c.end()));
+    return r;
+  }
+
+  // The smallest entry (0 for none: no simplex, nothing is filtered).
+  static FT smallest(const std::vector<FT>& x)
+  {
+    return x.empty() ? FT(0) : *std::min_element(x.begin(), x.end());
+  }
+
   static FT segment_distance(const Coordinates& a, const Coordinates& b)
   {
     Coordinates e = a - b;
@@ -732,6 +836,10 @@ private:
   std::vector<std::uint32_t> record_of_;  // slot -> record of a sparse grid (empty if dense)
   double max_step_ = 0;
   std::vector<FT> pair_euclid_, triple_euclid_, pair_lb_;
+  // The smallest distance bounds of the pairs and of the triples (per unit scale, and for a constant field)
+  FT min_pair_euclid_ = 0, min_triple_euclid_ = 0, min_pair_lb_ = 0, min_triple_lb_ = 0;
+  std::vector<Axis_offsets> pair_axis_, triple_axis_;
+  FT min_pair_axis_ = 0, min_triple_axis_ = 0;
   std::vector<FT> vcost_, pair_q_, triple_q_;
   std::vector<Packed> dcoef_, pcoef_;  // Gram coefficients of the vertices and of the pairs
   std::vector<FT> ynorm_;              // |y_i| (1 - 1e-9): cost_i >= scale * ynorm_[i]
