@@ -390,9 +390,7 @@ public:
       if(!constant_) axis_factors(nd.n, bound.r);
       const int nv = int(y_.size());
       auto keep_reaching = [&](Bits& set, const std::vector<Bits>& of_vertex, FT lowest_bound) {
-        const FT below = best - lowest_bound;
-        std::uint32_t low = 0;
-        for(int i = 0; i < nv; ++i) low |= std::uint32_t(v[i] < below) << i;
+        const std::uint32_t low = internal::below_mask(v, nv, FT(best - lowest_bound));
         Bits reach{0, 0};
         for(std::uint32_t bits = low; bits; bits &= bits - 1) {
           const int i = __builtin_ctz(bits);

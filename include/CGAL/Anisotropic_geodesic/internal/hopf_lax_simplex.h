@@ -9,6 +9,12 @@
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <type_traits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace CGAL {
 namespace Anisotropic_geodesic {
@@ -102,6 +108,27 @@ inline Simplex_solve hopf_lax_simplex(const FT* Q, const FT* v, FT rhs, FT best,
     a += s1;
   }
   return hopf_lax_simplex<FT, m>(Q, q1, a, v, rhs, best, out);
+}
+
+// Bit i set where v[i] < t, for i < n <= 32 (false for a NaN, as the comparison). Two values per
+// instruction with SSE2: the 3D grid update filters its 26 vertex values twice per evaluation.
+template <class FT>
+inline std::uint32_t below_mask(const FT* v, int n, FT t)
+{
+#if defined(__SSE2__)
+  if constexpr(std::is_same<FT, double>::value) {
+    const __m128d tt = _mm_set1_pd(t);
+    std::uint32_t m = 0;
+    int i = 0;
+    for(; i + 2 <= n; i += 2)
+      m |= std::uint32_t(_mm_movemask_pd(_mm_cmplt_pd(_mm_loadu_pd(v + i), tt))) << i;
+    if(i < n) m |= std::uint32_t(v[i] < t) << i;
+    return m;
+  }
+#endif
+  std::uint32_t m = 0;
+  for(int i = n; i-- > 0;) m = (m << 1) | std::uint32_t(v[i] < t);
+  return m;
 }
 
 // Inverse of a symmetric positive definite 2x2 or 3x3 Gram matrix, full row-major storage.
