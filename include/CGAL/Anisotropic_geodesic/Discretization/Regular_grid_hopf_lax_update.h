@@ -349,7 +349,10 @@ public:
   accepted simplex candidate. Only the simplices with a vertex in `changed` (bit `i` for vertex
   `i`) are evaluated: the others' inputs did not change since `best` took them into account.
   Simplices that cannot go below `best` (smallest value plus a lower bound of their distance) are
-  skipped.
+  skipped. The bound is `sqrt(lambda_min(N))` times the Euclidean distance, and in 3D also the
+  distance in the metric to a face plane of the stencil cube that separates the simplex from the
+  node, `c / sqrt(M_aa)` for the plane `x_a = c`: much sharper when motion along axis `a` is slow,
+  as across the level sets with the implicit metric. Skipping changes no result.
   */
   FT evaluate(Node_index n, const FT* v, FT best, std::uint32_t changed = ~std::uint32_t(0)) const
   {
