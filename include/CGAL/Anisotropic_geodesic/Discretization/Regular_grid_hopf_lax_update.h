@@ -650,7 +650,7 @@ private:
   }
 
   // A simplex cannot give less than its smallest value plus its distance from x, which is at
-  // least sqrt(lambda_min(N)) times its Euclidean distance: those that cannot improve are skipped.
+  // least `distance_bound()` (see `Bound`): those that cannot improve are skipped.
   void evaluate_pair(std::size_t s, Gram& gram, const Bound& bound, const FT* v, FT& best) const
   {
     const FT inf = std::numeric_limits<FT>::infinity();
@@ -733,19 +733,15 @@ private:
     return mask;
   }
 
+  // r[a] = 1 / sqrt(M_aa) = sqrt(det N / cofactor_aa(N)), 3D only (the 2D update does not use it).
   static void axis_factors(const Packed& n, FT* r)
   {
-    if constexpr(D == 2) {
-      const FT det = n[0] * n[2] - n[1] * n[1];
-      r[0] = CGAL::sqrt(det / n[2]);
-      r[1] = CGAL::sqrt(det / n[0]);
-    } else {
-      const FT c0 = n[3] * n[5] - n[4] * n[4], c1 = n[0] * n[5] - n[2] * n[2], c2 = n[0] * n[3] - n[1] * n[1];
-      const FT det = n[0] * c0 + n[1] * (n[4] * n[2] - n[1] * n[5]) + n[2] * (n[1] * n[4] - n[3] * n[2]);
-      r[0] = CGAL::sqrt(det / c0);
-      r[1] = CGAL::sqrt(det / c1);
-      r[2] = CGAL::sqrt(det / c2);
-    }
+    static_assert(D == 3, "axis_factors: 3D only");
+    const FT c0 = n[3] * n[5] - n[4] * n[4], c1 = n[0] * n[5] - n[2] * n[2], c2 = n[0] * n[3] - n[1] * n[1];
+    const FT det = n[0] * c0 + n[1] * (n[4] * n[2] - n[1] * n[5]) + n[2] * (n[1] * n[4] - n[3] * n[2]);
+    r[0] = CGAL::sqrt(det / c0);
+    r[1] = CGAL::sqrt(det / c1);
+    r[2] = CGAL::sqrt(det / c2);
   }
 
   static FT distance_bound(const Bound& b, FT euclid, const Axis_offsets& c)
