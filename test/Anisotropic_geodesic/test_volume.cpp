@@ -461,6 +461,52 @@ TEST(Volume_oracle_options, gaussian_smoothing_reduces_curvature_noise)
   EXPECT_LT(3 * e_sm, e_raw);
 }
 
+// The filters run on the padded coefficient array itself for double coefficients and on a double
+// copy for float ones: two code paths, which must give the same spline up to the rounding of the
+// coefficients to float. A relative rounding of 2^-24 per coefficient, coefficients at most 27 times
+// the largest sample (the interpolating prefilter's gain is 3 per axis), and weights whose absolute
+// sums are at most 1 (value), 2 / h (gradient) and 4 / h^2 (Hessian) bound the differences; the
+// points include the mirror region up to one voxel outside the box, where the padding is read.
+TEST(Volume_oracle_options, float_coefficients_match_double_coefficients)
+{
+  const auto f = [](const Eigen::Vector3d& x) { return std::sin(3 * x[0]) + std::cos(2 * x[1]) * x[2] + 0.3 * x[0] * x[1]; };
+  const Eigen::Vector3d spacing(0.1, 0.12, 0.09), origin(-1.1, -0.9, -0.8);
+  const auto img = AG::Volume_image<double, double>::sample(f, {{23, 19, 17}}, spacing, origin);
+  double vmax = 0;
+  for(double v : img.values()) vmax = std::max(vmax, std::abs(v));
+  const double u = 27 * vmax * std::ldexp(1.0, -24), h = spacing.minCoeff();
+  for(int variant = 0; variant < 3; ++variant) {
+    AG::Bspline_volume_options opt;
+    opt.interpolating = variant != 2;
+    opt.smoothing_sigma = variant == 0 ? 0.0 : 0.15;
+    const AG::Bspline_volume_oracle<Traits_sc, double> od(img, 0.5, opt);
+    const AG::Bspline_volume_oracle<Traits_sc, float> of(img, 0.5, opt);
+    Lcg rng(11 + variant);
+    const auto box = od.bounding_box();
+    double ev = 0, eg = 0, eh = 0;
+    for(int i = 0; i < 3000; ++i) {
+      Eigen::Vector3d x;
+      for(int a = 0; a < 3; ++a) {
+        const double lo = box.first[a] - spacing[a], hi = box.second[a] + spacing[a];
+        // Every third point lies within 1.5 voxels of a face of the box.
+        const double t = 0.5 * (rng() + 1);
+        x[a] = i % 3 == 0 ? (t < 0.5 ? lo + 3 * t * spacing[a] : hi - 3 * (t - 0.5) * spacing[a]) : lo + t * (hi - lo);
+      }
+      double fd, ff;
+      Eigen::Vector3d gd, gf;
+      Eigen::Matrix3d Hd, Hf;
+      od.derivatives(x, fd, gd, Hd);
+      of.derivatives(x, ff, gf, Hf);
+      ev = std::max(ev, std::abs(fd - ff));
+      eg = std::max(eg, (gd - gf).cwiseAbs().maxCoeff());
+      eh = std::max(eh, (Hd - Hf).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(ev, u) << "variant " << variant;
+    EXPECT_LT(eg, 2 * u / h) << "variant " << variant;
+    EXPECT_LT(eh, 4 * u / (h * h)) << "variant " << variant;
+  }
+}
+
 // inside_is_above_iso = false (an image whose inside is dark): value and iso are negated, so
 // value - iso is positive inside and the curvature of a sphere is +1/R, as for the bright case.
 TEST(Volume_oracle_options, inside_below_iso_flips_the_sign)

@@ -24,6 +24,7 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -325,23 +326,6 @@ private:
   template <class ImageFT, class Value>
   void build_coefficients(const Volume_image<ImageFT, Value>& image)
   {
-    // (Large arrays, written at once: in huge pages where the system gives them, see large_arrays.h.)
-    std::vector<double> c;
-    internal::assign_large(c, image.values().begin(), image.values().end(), image.values().size());
-    const std::size_t dims[3] = {n_[0], n_[1], n_[2]};
-    if(options_.smoothing_sigma > 0) {
-      for(int a = 0; a < 3; ++a) {
-        const double h = CGAL::to_double(image.spacing()[a]);
-        const std::vector<double> kernel = internal::gaussian_kernel(options_.smoothing_sigma / h);
-        if(kernel.size() > 1)
-          internal::for_each_line(c, dims, a, [&kernel](double* p, std::size_t n, std::size_t st, double* tmp) {
-            internal::convolve_line(p, n, st, kernel, tmp);
-          });
-      }
-    }
-    if(options_.interpolating)
-      for(int a = 0; a < 3; ++a) internal::for_each_line(c, dims, a, &internal::bspline_prefilter_line);
-
     // Padded by one voxel on each side with mirrored coefficients, so that the 4 x 4 x 4 support of
     // any point of the box is inside the array (no index tests in the evaluation).
     const std::size_t p[3] = {n_[0] + 2, n_[1] + 2, n_[2] + 2};
@@ -349,18 +333,58 @@ private:
     stride_[1] = p[0];
     stride_[2] = p[0] * p[1];
     auto coef = std::make_shared<std::vector<Coefficient>>();
+    // (Large arrays, written at once: in huge pages where the system gives them, see large_arrays.h.)
     internal::assign_large(*coef, p[0] * p[1] * p[2], Coefficient(0));
+
+    // The filters run in double: on the interior of the padded array itself when it holds
+    // doubles (no second array of the image's size to fill), else on a double copy rounded once.
+    constexpr bool in_place = std::is_same<Coefficient, double>::value;
+    std::vector<double> copy;
+    double* c;
+    std::size_t cs[3];
+    if constexpr(in_place) {
+      c = coef->data() + 1 + stride_[1] + stride_[2];
+      for(int a = 0; a < 3; ++a) cs[a] = stride_[a];
+      auto v = image.values().begin();
+      for(std::size_t k = 0; k < n_[2]; ++k)
+        for(std::size_t j = 0; j < n_[1]; ++j) {
+          double* row = c + cs[1] * j + cs[2] * k;
+          for(std::size_t i = 0; i < n_[0]; ++i, ++v) row[i] = double(*v);
+        }
+    } else {
+      internal::assign_large(copy, image.values().begin(), image.values().end(), image.values().size());
+      c = copy.data();
+      cs[0] = 1;
+      cs[1] = n_[0];
+      cs[2] = n_[0] * n_[1];
+    }
+    const std::size_t dims[3] = {n_[0], n_[1], n_[2]};
+    if(options_.smoothing_sigma > 0) {
+      for(int a = 0; a < 3; ++a) {
+        const double h = CGAL::to_double(image.spacing()[a]);
+        const std::vector<double> kernel = internal::gaussian_kernel(options_.smoothing_sigma / h);
+        if(kernel.size() > 1)
+          internal::for_each_line(c, dims, cs, a, [&kernel](double* q, std::size_t n, std::size_t st, double* tmp) {
+            internal::convolve_line(q, n, st, kernel, tmp);
+          });
+      }
+    }
+    if(options_.interpolating)
+      for(int a = 0; a < 3; ++a) internal::for_each_line(c, dims, cs, a, &internal::bspline_prefilter_line);
+
+    // Every padded row is its mirrored interior row, with the two ends mirrored along x (the
+    // interior rows of a double array are already in place).
     const std::size_t si0 = std::size_t(internal::mirror_index(-1, std::ptrdiff_t(n_[0])));
     const std::size_t si1 = std::size_t(internal::mirror_index(std::ptrdiff_t(n_[0]), std::ptrdiff_t(n_[0])));
     for(std::size_t k = 0; k < p[2]; ++k) {
       const std::size_t sk = std::size_t(internal::mirror_index(std::ptrdiff_t(k) - 1, std::ptrdiff_t(n_[2])));
       for(std::size_t j = 0; j < p[1]; ++j) {
         const std::size_t sj = std::size_t(internal::mirror_index(std::ptrdiff_t(j) - 1, std::ptrdiff_t(n_[1])));
-        const double* src = c.data() + n_[0] * (sj + n_[1] * sk);
+        const double* src = c + cs[1] * sj + cs[2] * sk;
         Coefficient* dst = coef->data() + stride_[1] * j + stride_[2] * k;
-        // Only the two ends of a row are mirrored.
+        if(!in_place || sj + 1 != j || sk + 1 != k)
+          for(std::size_t i = 0; i < n_[0]; ++i) dst[i + 1] = Coefficient(src[i]);
         dst[0] = Coefficient(src[si0]);
-        for(std::size_t i = 0; i < n_[0]; ++i) dst[i + 1] = Coefficient(src[i]);
         dst[n_[0] + 1] = Coefficient(src[si1]);
       }
     }

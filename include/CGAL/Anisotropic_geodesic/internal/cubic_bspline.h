@@ -14,6 +14,8 @@
 #include <tbb/parallel_for.h>
 #endif
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -114,36 +116,39 @@ inline void convolve_line(double* c, std::size_t n, std::size_t stride, const st
   const std::ptrdiff_t r = std::ptrdiff_t(kernel.size() / 2), nn = std::ptrdiff_t(n);
   std::vector<double> ext(std::size_t(nn + 2 * r));
   for(std::ptrdiff_t j = 0; j < nn + 2 * r; ++j) ext[std::size_t(j)] = c[mirror_index(j - r, nn) * std::ptrdiff_t(stride)];
-  const double* k = kernel.data();
-  for(std::ptrdiff_t i = 0; i < nn; ++i) {
-    const double* e = ext.data() + i;
-    double s = 0;
-    for(std::ptrdiff_t m = 0; m <= 2 * r; ++m) s += k[m] * e[m];
-    tmp[i] = s;
+  // Tap by tap over the whole line: each sum takes its terms in the same order as a sum per output
+  // (the same values), and the loop over outputs vectorises.
+  const double* e = ext.data();
+  for(std::ptrdiff_t i = 0; i < nn; ++i) tmp[i] = 0;
+  for(std::ptrdiff_t m = 0; m <= 2 * r; ++m) {
+    const double km = kernel[std::size_t(m)];
+    for(std::ptrdiff_t i = 0; i < nn; ++i) tmp[i] += km * e[i + m];
   }
   for(std::size_t i = 0; i < n; ++i) c[i * stride] = tmp[i];
 }
 
-// Applies `line_op(ptr, n, stride, tmp)` to every line along `axis` of the nx*ny*nz array (x fastest).
-// Lines along y and z are strided: they are copied in batches of adjacent lines (one cache line of
-// each) to a contiguous buffer, processed there and copied back, which changes no value. With TBB
-// the slices are processed in parallel (the lines are independent: same result).
+// Applies `line_op(ptr, n, stride, tmp)` to every line along `axis` of the nx*ny*nz array at `a`
+// with strides {1, stride_y, stride_z} (x fastest; strides larger than the sizes for an array
+// embedded in a padded one). Lines along y and z are strided: they are copied in batches of
+// adjacent lines (one cache line of each) to a contiguous buffer, processed there and copied
+// back, which changes no value. With TBB the slices are processed in parallel (the lines are
+// independent: same result).
 template <class LineOp>
-void for_each_line(std::vector<double>& a, const std::size_t dims[3], int axis, LineOp line_op)
+void for_each_line(double* a, const std::size_t dims[3], const std::size_t stride[3], int axis, LineOp line_op)
 {
-  const std::size_t stride[3] = {1, dims[0], dims[0] * dims[1]};
+  CGAL_precondition(stride[0] == 1 && stride[1] >= dims[0] && stride[2] >= dims[1] * stride[1]);
   const int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;
   const std::size_t n = dims[axis], batch = 8;
   auto slices = [&](std::size_t q0, std::size_t q1) {
     std::vector<double> tmp(n), buf(axis == 0 ? 0 : batch * n);
     for(std::size_t q = q0; q < q1; ++q) {
       if(axis == 0) {
-        for(std::size_t p = 0; p < dims[u]; ++p) line_op(a.data() + p * stride[u] + q * stride[v], n, 1, tmp.data());
+        for(std::size_t p = 0; p < dims[u]; ++p) line_op(a + p * stride[u] + q * stride[v], n, 1, tmp.data());
         continue;
       }
       for(std::size_t p0 = 0; p0 < dims[u]; p0 += batch) {
         const std::size_t nb = (std::min)(batch, dims[u] - p0);
-        double* base = a.data() + p0 * stride[u] + q * stride[v];
+        double* base = a + p0 * stride[u] + q * stride[v];
         for(std::size_t k = 0; k < n; ++k)
           for(std::size_t l = 0; l < nb; ++l) buf[l * n + k] = base[l + k * stride[axis]];
         for(std::size_t l = 0; l < nb; ++l) line_op(buf.data() + l * n, n, 1, tmp.data());
