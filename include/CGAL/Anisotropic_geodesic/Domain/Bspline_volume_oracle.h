@@ -94,6 +94,8 @@ Construction is linear in the number of voxels (three passes of the recursive pr
 TBB is linked, with the same result); the coefficients take
 `(nx+2)(ny+2)(nz+2) * sizeof(Coefficient)` bytes, shared by the copies of the oracle (they are
 immutable), so that copying it (as `Implicit_curvature_tensor_metric` does) costs no memory.
+With `double` coefficients the filters work in that array (construction needs no other array of
+the image's size); with `float` they work on a double copy, rounded once at the end.
 
 \tparam GeomTraits a model of `AnisotropicGeodesicTraits`.
 \tparam Coefficient the storage type of the spline coefficients (`double` by default; `float`
