@@ -188,6 +188,12 @@ public:
       return r;
     };
     opposite_pair_ = opposites(pair_mask_);
+    for(std::size_t k = 0; k < stencil_.pairs.size(); ++k)
+      if(std::size_t(opposite_pair_[k]) >= k) {
+        half_pairs_.push_back(int(k));
+        half_pair_mask_.push_back(pair_mask_[k] | pair_mask_[std::size_t(opposite_pair_[k])]);
+        set_bit(half_pairs_valid_, k);
+      }
     opposite_triple_ = opposites(triple_mask_);
     for(const auto& p : stencil_.pairs)
       pair_euclid_.push_back(FT(1 - 1e-9) * segment_distance(y_[p[0]], y_[p[1]]));
@@ -711,9 +717,16 @@ private:
   {
     std::uint32_t mask = 0;
     Gram gram(N);
-    for(std::size_t k = 0; k < stencil_.pairs.size(); ++k)
-      if(std::size_t(opposite_pair_[k]) >= k && off_diagonal(gram, int(k)) < FT(0))
-        mask |= pair_mask_[k] | pair_mask_[opposite_pair_[k]];
+    // One pair of each opposite couple, without a branch on the sign (unpredictable; this loop is
+    // a large part of the preparation).
+    for(std::size_t h = 0; h < half_pairs_.size(); ++h) {
+      const int k = half_pairs_[h];
+      const FT o = dot(pcoef_[std::size_t(k)], N);
+      gram.o[k] = o;
+      mask |= half_pair_mask_[h] & (std::uint32_t(0) - std::uint32_t(o < FT(0)));
+    }
+    gram.o_valid[0] = half_pairs_valid_[0];
+    gram.o_valid[1] = half_pairs_valid_[1];
     if constexpr(D == 3) {
       for(std::size_t s = 0; s < stencil_.triples.size(); ++s) {
         if(std::size_t(opposite_triple_[s]) < s) continue;
@@ -827,6 +840,11 @@ private:
   typedef std::array<std::uint64_t, 2> Bits;
   static void set_bit(Bits& b, std::size_t k) { b[k >> 6] |= std::uint64_t(1) << (k & 63); }
   std::vector<Bits> vertex_pairs_, vertex_triples_;  // per vertex: the simplices that contain it
+  // The pairs k with opposite_pair_[k] >= k (one of each opposite couple: the same Gram entry),
+  // the vertices of both, and the set of the first ones.
+  std::vector<int> half_pairs_;
+  std::vector<std::uint32_t> half_pair_mask_;
+  Bits half_pairs_valid_{0, 0};
   bool constant_ = false;
   Node_data const_data_{Packed{}, FT(0), 0};
   std::vector<Node_data> data_;          // per slot, or per node with record_of_
