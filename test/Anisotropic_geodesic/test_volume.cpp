@@ -507,6 +507,43 @@ TEST(Volume_oracle_options, float_coefficients_match_double_coefficients)
   }
 }
 
+// value_and_gradient() (what the band rule calls) computes the value and gradient sums of
+// derivatives() in the same order: the same values, bit for bit, inside the box and in its mirror
+// region, for an axis-aligned image and for a rotated one (the other world transform), dark or
+// bright inside.
+TEST(Volume_oracle_options, value_and_gradient_equals_derivatives)
+{
+  const auto f = [](const Eigen::Vector3d& x) { return std::sin(3 * x[0]) + std::cos(2 * x[1]) * x[2] + 0.3 * x[0] * x[1]; };
+  const Eigen::Vector3d spacing(0.1, 0.12, 0.09), origin(-1.1, -0.9, -0.8);
+  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for(int variant = 0; variant < 2; ++variant) {
+    const auto img = AG::Volume_image<double, double>::sample(f, {{23, 19, 17}}, spacing, origin,
+                                                              variant == 0 ? Eigen::Matrix3d::Identity() : rotation);
+    AG::Bspline_volume_options opt;
+    opt.inside_is_above_iso = variant == 0;
+    const AG::Bspline_volume_oracle<Traits_sc> o(img, 0.5, opt);
+    const auto box = o.bounding_box();
+    Lcg rng(5 + variant);
+    int checked = 0;
+    for(int i = 0; i < 2000; ++i) {
+      Eigen::Vector3d x;
+      for(int a = 0; a < 3; ++a) {
+        const double pad = spacing.maxCoeff();
+        x[a] = box.first[a] - pad + 0.5 * (rng() + 1) * (box.second[a] - box.first[a] + 2 * pad);
+      }
+      double fd, fv;
+      Eigen::Vector3d gd, gv;
+      Eigen::Matrix3d H;
+      o.derivatives(x, fd, gd, H);
+      o.value_and_gradient(x, fv, gv);
+      ASSERT_EQ(fd, fv) << "variant " << variant << " at " << x.transpose();
+      for(int a = 0; a < 3; ++a) ASSERT_EQ(gd[a], gv[a]) << "variant " << variant << " at " << x.transpose();
+      ++checked;
+    }
+    EXPECT_EQ(checked, 2000);
+  }
+}
+
 // inside_is_above_iso = false (an image whose inside is dark): value and iso are negated, so
 // value - iso is positive inside and the curvature of a sphere is +1/R, as for the bright case.
 TEST(Volume_oracle_options, inside_below_iso_flips_the_sign)

@@ -67,6 +67,15 @@ public:
   void derivatives(const Vector& x, FT& f, Vector& gradient, Matrix& hessian) const;
 
   /*!
+  Optional: writes `f(x)` and the gradient of `f` at `x`, the same values as `derivatives()`.
+  Where only these are needed (the band rule of `make_implicit_band()` at every node of the
+  candidate bricks) a model that has it is called instead of `derivatives()`, to save the
+  Hessian. `Bspline_volume_oracle` has it.
+  \pre `x` lies in `bounding_box()`.
+  */
+  void value_and_gradient(const Vector& x, FT& f, Vector& gradient) const;
+
+  /*!
   The iso-value `c`: the surface is \f$ f = c \f$ and \f$ f - c > 0 \f$ inside.
   */
   FT iso_value() const;

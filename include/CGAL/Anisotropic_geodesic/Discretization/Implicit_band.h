@@ -48,6 +48,28 @@ struct Has_bounds_on_box<Oracle, std::void_t<decltype(std::declval<const Oracle&
                                      std::declval<typename Oracle::FT&>(), std::declval<typename Oracle::FT&>()))>>
   : std::true_type {};
 
+// Value and gradient of the oracle: its optional `value_and_gradient()` if it has one (the same
+// values without the Hessian), else `derivatives()`.
+template <class Oracle, class = void>
+struct Has_value_and_gradient : std::false_type {};
+template <class Oracle>
+struct Has_value_and_gradient<Oracle, std::void_t<decltype(std::declval<const Oracle&>().value_and_gradient(
+                                          std::declval<const typename Oracle::Vector&>(),
+                                          std::declval<typename Oracle::FT&>(), std::declval<typename Oracle::Vector&>()))>>
+  : std::true_type {};
+
+template <class Oracle>
+void value_and_gradient(const Oracle& oracle, const typename Oracle::Vector& x, typename Oracle::FT& f,
+                        typename Oracle::Vector& gradient)
+{
+  if constexpr(Has_value_and_gradient<Oracle>::value) {
+    oracle.value_and_gradient(x, f, gradient);
+  } else {
+    typename Oracle::Matrix H;
+    oracle.derivatives(x, f, gradient, H);
+  }
+}
+
 } // namespace internal
 /// \endcond
 
@@ -306,8 +328,7 @@ make_implicit_band(const Oracle& oracle, int N,
           const Vector p(origin[0] + FT(x) * dx, origin[1] + FT(y) * dx, origin[2] + FT(z) * dx);
           FT f;
           Vector g;
-          Matrix H;
-          oracle.derivatives(p, f, g, H);
+          internal::value_and_gradient(oracle, p, f, g);
           // |F| <= width |grad F|: no division, and false for NaN.
           if(CGAL::abs(f - iso) <= width * sqrt(g.squaredNorm())) {
             const int l = (x - i0[0]) | ((y - i0[1]) << 3) | ((z - i0[2]) << 6);
@@ -388,7 +409,6 @@ typename Oracle::Vector project_onto_iso_surface(const Oracle& oracle, const typ
 {
   typedef typename Oracle::FT FT;
   typedef typename Oracle::Vector Vector;
-  typedef typename Oracle::Matrix Matrix;
   using std::sqrt;
   for(int a = 0; a < 3; ++a)
     if(!std::isfinite(CGAL::to_double(x[a])))
@@ -414,8 +434,7 @@ typename Oracle::Vector project_onto_iso_surface(const Oracle& oracle, const typ
   for(int it = 0; it < 100 && !converged; ++it) {
     FT f;
     Vector g;
-    Matrix H;
-    oracle.derivatives(p, f, g, H);
+    internal::value_and_gradient(oracle, p, f, g);
     const FT g2 = g.squaredNorm();
     if(!(g2 > FT(0)) || !std::isfinite(CGAL::to_double(g2)) || !std::isfinite(CGAL::to_double(f)))
       throw Invalid_input("project_onto_iso_surface: the gradient of the implicit function vanishes (or is not "

@@ -206,29 +206,35 @@ public:
     double v, g[3], h[6]; // h: xx, xy, xz, yy, yz, zz in voxel coordinates
     evaluate_derivatives(u, v, g, h);
     // Mirror continuation flips the derivative along reflected axes.
-    for(int a = 0; a < 3; ++a) g[a] *= s[a];
     h[1] *= s[0] * s[1];
     h[2] *= s[0] * s[2];
     h[4] *= s[1] * s[2];
-    Eigen::Vector3d gu(g[0], g[1], g[2]);
     Eigen::Matrix3d hu;
     hu << h[0], h[1], h[2], h[1], h[3], h[4], h[2], h[4], h[5];
-    Eigen::Vector3d gx;
     Eigen::Matrix3d hx;
     if(axis_aligned_) {
       const Eigen::Vector3d b = to_voxel_.diagonal();
-      gx = gu.cwiseProduct(b);
       hx = b.asDiagonal() * hu * b.asDiagonal();
     } else {
-      gx = to_voxel_.transpose() * gu;
       hx = to_voxel_.transpose() * hu * to_voxel_;
     }
     hx = (0.5 * (hx + hx.transpose())).eval(); // exactly symmetric despite rounding
     f = FT(sign_ * v);
-    for(int r = 0; r < 3; ++r) {
-      gradient[r] = FT(sign_ * gx[r]);
+    world_gradient(g, s, gradient);
+    for(int r = 0; r < 3; ++r)
       for(int k = 0; k < 3; ++k) hessian(r, k) = FT(sign_ * hx(r, k));
-    }
+  }
+
+  /// Value and world gradient at `x`, the same values as `derivatives()` without the Hessian
+  /// (about 40% fewer multiply-adds): what the band rule needs.
+  void value_and_gradient(const Vector& x, FT& f, Vector& gradient) const
+  {
+    double u[3], s[3];
+    locate(x, u, s);
+    double v, g[3];
+    evaluate_gradient(u, v, g);
+    f = FT(sign_ * v);
+    world_gradient(g, s, gradient);
   }
 
   /// The iso-value (negated if `inside_is_above_iso` is `false`): `value(x) - iso_value()` is positive inside.
@@ -454,6 +460,45 @@ private:
       v += bz * wt[2].w[mz];
     }
     return v;
+  }
+
+  // The world gradient (negated as `value()` is) of the voxel-coordinate gradient g at a point
+  // whose fold reversed the axes with s[a] = -1 (mirror continuation flips the derivative).
+  void world_gradient(const double g[3], const double s[3], Vector& gradient) const
+  {
+    const Eigen::Vector3d gu(g[0] * s[0], g[1] * s[1], g[2] * s[2]);
+    const Eigen::Vector3d gx = axis_aligned_ ? Eigen::Vector3d(gu.cwiseProduct(to_voxel_.diagonal()))
+                                             : Eigen::Vector3d(to_voxel_.transpose() * gu);
+    for(int r = 0; r < 3; ++r) gradient[r] = FT(sign_ * gx[r]);
+  }
+
+  // Value and voxel-coordinate gradient: the sums of `evaluate_derivatives()` for these, in the
+  // same order (the same values).
+  void evaluate_gradient(const double u[3], double& v, double g[3]) const
+  {
+    internal::Cubic_bspline_weights wt[3];
+    const Coefficient* c0 = coef_->data() + support(u, wt);
+    const internal::Cubic_bspline_weights &wx = wt[0], &wy = wt[1], &wz = wt[2];
+    v = g[0] = g[1] = g[2] = 0;
+    for(int mz = 0; mz < 4; ++mz) {
+      double b = 0, bx = 0, by = 0;
+      for(int my = 0; my < 4; ++my) {
+        const Coefficient* row = c0 + mz * stride_[2] + my * stride_[1];
+        double a = 0, ax = 0;
+        for(int mx = 0; mx < 4; ++mx) {
+          const double cv = double(row[mx]);
+          a += cv * wx.w[mx];
+          ax += cv * wx.d[mx];
+        }
+        b += a * wy.w[my];
+        bx += ax * wy.w[my];
+        by += a * wy.d[my];
+      }
+      v += b * wz.w[mz];
+      g[0] += bx * wz.w[mz];
+      g[1] += by * wz.w[mz];
+      g[2] += b * wz.d[mz];
+    }
   }
 
   // Value, voxel-coordinate gradient and Hessian (xx, xy, xz, yy, yz, zz): sums over x first, then
