@@ -204,7 +204,7 @@ public:
     double u[3], s[3];
     locate(x, u, s);
     double v, g[3], h[6]; // h: xx, xy, xz, yy, yz, zz in voxel coordinates
-    evaluate_derivatives(u, v, g, h);
+    evaluate<true>(u, v, g, h);
     // Mirror continuation flips the derivative along reflected axes.
     h[1] *= s[0] * s[1];
     h[2] *= s[0] * s[2];
@@ -232,7 +232,7 @@ public:
     double u[3], s[3];
     locate(x, u, s);
     double v, g[3];
-    evaluate_gradient(u, v, g);
+    evaluate<false>(u, v, g, nullptr);
     f = FT(sign_ * v);
     world_gradient(g, s, gradient);
   }
@@ -472,44 +472,18 @@ private:
     for(int r = 0; r < 3; ++r) gradient[r] = FT(sign_ * gx[r]);
   }
 
-  // Value and voxel-coordinate gradient: the sums of `evaluate_derivatives()` for these, in the
-  // same order (the same values).
-  void evaluate_gradient(const double u[3], double& v, double g[3]) const
+  // Value, voxel-coordinate gradient and, with `Hessian`, the Hessian (xx, xy, xz, yy, yz, zz):
+  // sums over x first, then y, then z, carrying only the products each later derivative needs.
+  // Without the Hessian the other sums are the same, in the same order (the same values).
+  template <bool Hessian>
+  void evaluate(const double u[3], double& v, double g[3], double h[6]) const
   {
     internal::Cubic_bspline_weights wt[3];
     const Coefficient* c0 = coef_->data() + support(u, wt);
     const internal::Cubic_bspline_weights &wx = wt[0], &wy = wt[1], &wz = wt[2];
     v = g[0] = g[1] = g[2] = 0;
-    for(int mz = 0; mz < 4; ++mz) {
-      double b = 0, bx = 0, by = 0;
-      for(int my = 0; my < 4; ++my) {
-        const Coefficient* row = c0 + mz * stride_[2] + my * stride_[1];
-        double a = 0, ax = 0;
-        for(int mx = 0; mx < 4; ++mx) {
-          const double cv = double(row[mx]);
-          a += cv * wx.w[mx];
-          ax += cv * wx.d[mx];
-        }
-        b += a * wy.w[my];
-        bx += ax * wy.w[my];
-        by += a * wy.d[my];
-      }
-      v += b * wz.w[mz];
-      g[0] += bx * wz.w[mz];
-      g[1] += by * wz.w[mz];
-      g[2] += b * wz.d[mz];
-    }
-  }
-
-  // Value, voxel-coordinate gradient and Hessian (xx, xy, xz, yy, yz, zz): sums over x first, then
-  // y, then z, carrying only the products each later derivative needs.
-  void evaluate_derivatives(const double u[3], double& v, double g[3], double h[6]) const
-  {
-    internal::Cubic_bspline_weights wt[3];
-    const Coefficient* c0 = coef_->data() + support(u, wt);
-    const internal::Cubic_bspline_weights &wx = wt[0], &wy = wt[1], &wz = wt[2];
-    v = g[0] = g[1] = g[2] = 0;
-    for(int q = 0; q < 6; ++q) h[q] = 0;
+    if constexpr(Hessian)
+      for(int q = 0; q < 6; ++q) h[q] = 0;
     for(int mz = 0; mz < 4; ++mz) {
       double b = 0, bx = 0, by = 0, bxx = 0, bxy = 0, byy = 0;
       for(int my = 0; my < 4; ++my) {
@@ -519,26 +493,31 @@ private:
           const double cv = double(row[mx]);
           a += cv * wx.w[mx];
           ax += cv * wx.d[mx];
-          axx += cv * wx.dd[mx];
+          if constexpr(Hessian) axx += cv * wx.dd[mx];
         }
         b += a * wy.w[my];
         bx += ax * wy.w[my];
         by += a * wy.d[my];
-        bxx += axx * wy.w[my];
-        bxy += ax * wy.d[my];
-        byy += a * wy.dd[my];
+        if constexpr(Hessian) {
+          bxx += axx * wy.w[my];
+          bxy += ax * wy.d[my];
+          byy += a * wy.dd[my];
+        }
       }
-      const double z0 = wz.w[mz], z1 = wz.d[mz], z2 = wz.dd[mz];
+      const double z0 = wz.w[mz], z1 = wz.d[mz];
       v += b * z0;
       g[0] += bx * z0;
       g[1] += by * z0;
       g[2] += b * z1;
-      h[0] += bxx * z0;
-      h[1] += bxy * z0;
-      h[2] += bx * z1;
-      h[3] += byy * z0;
-      h[4] += by * z1;
-      h[5] += b * z2;
+      if constexpr(Hessian) {
+        const double z2 = wz.dd[mz];
+        h[0] += bxx * z0;
+        h[1] += bxy * z0;
+        h[2] += bx * z1;
+        h[3] += byy * z0;
+        h[4] += by * z1;
+        h[5] += b * z2;
+      }
     }
   }
 
