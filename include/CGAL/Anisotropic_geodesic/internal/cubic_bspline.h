@@ -75,15 +75,19 @@ inline void bspline_prefilter_line(double* c, std::size_t n, std::size_t stride,
   for(std::size_t k = 0; k < n; ++k) tmp[k] = c[k * stride] * gain;
   const std::ptrdiff_t nn = std::ptrdiff_t(n);
   const std::ptrdiff_t period = 2 * (nn - 1);
-  const std::ptrdiff_t horizon = std::ptrdiff_t(std::ceil(std::log(1e-17) / std::log(std::abs(z))));
+  static const std::ptrdiff_t horizon = std::ptrdiff_t(std::ceil(std::log(1e-17) / std::log(std::abs(z))));
   double c0 = 0, zk = 1;
   if(period <= horizon) {
     // Exact: c+(0) = sum_{k<period} z^k s_ext(k) / (1 - z^period) for the periodic mirror extension.
     for(std::ptrdiff_t k = 0; k < period; ++k, zk *= z) c0 += zk * tmp[mirror_index(k, nn)];
     c0 /= (1.0 - zk);
   } else {
-    // |z|^horizon < 1e-17: the rest of the mirror sum is below rounding.
-    for(std::ptrdiff_t k = 0; k < horizon; ++k, zk *= z) c0 += zk * tmp[mirror_index(k, nn)];
+    // |z|^horizon < 1e-17: the rest of the mirror sum is below rounding. (Here horizon < period,
+    // and the indices below n need no folding.)
+    const std::ptrdiff_t direct = (std::min)(horizon, nn);
+    std::ptrdiff_t k = 0;
+    for(; k < direct; ++k, zk *= z) c0 += zk * tmp[k];
+    for(; k < horizon; ++k, zk *= z) c0 += zk * tmp[mirror_index(k, nn)];
   }
   tmp[0] = c0;
   for(std::size_t k = 1; k < n; ++k) tmp[k] += z * tmp[k - 1];
