@@ -192,7 +192,9 @@ public:
   {
     double u[3], s[3];
     locate(x, u, s);
-    return FT(sign_ * evaluate_value(u));
+    double v;
+    evaluate<0>(u, v, nullptr, nullptr);
+    return FT(sign_ * v);
   }
 
   /*!
@@ -204,7 +206,7 @@ public:
     double u[3], s[3];
     locate(x, u, s);
     double v, g[3], h[6]; // h: xx, xy, xz, yy, yz, zz in voxel coordinates
-    evaluate<true>(u, v, g, h);
+    evaluate<2>(u, v, g, h);
     // Mirror continuation flips the derivative along reflected axes.
     h[1] *= s[0] * s[1];
     h[2] *= s[0] * s[2];
@@ -232,7 +234,7 @@ public:
     double u[3], s[3];
     locate(x, u, s);
     double v, g[3];
-    evaluate<false>(u, v, g, nullptr);
+    evaluate<1>(u, v, g, nullptr);
     f = FT(sign_ * v);
     world_gradient(g, s, gradient);
   }
@@ -444,24 +446,6 @@ private:
     return base;
   }
 
-  double evaluate_value(const double u[3]) const
-  {
-    internal::Cubic_bspline_weights wt[3];
-    const Coefficient* c0 = coef_->data() + support(u, wt);
-    double v = 0;
-    for(int mz = 0; mz < 4; ++mz) {
-      double bz = 0;
-      for(int my = 0; my < 4; ++my) {
-        const Coefficient* row = c0 + mz * stride_[2] + my * stride_[1];
-        const double ax = double(row[0]) * wt[0].w[0] + double(row[1]) * wt[0].w[1] + double(row[2]) * wt[0].w[2] +
-                          double(row[3]) * wt[0].w[3];
-        bz += ax * wt[1].w[my];
-      }
-      v += bz * wt[2].w[mz];
-    }
-    return v;
-  }
-
   // The world gradient (negated as `value()` is) of the voxel-coordinate gradient g at a point
   // whose fold reversed the axes with s[a] = -1 (mirror continuation flips the derivative).
   void world_gradient(const double g[3], const double s[3], Vector& gradient) const
@@ -472,17 +456,19 @@ private:
     for(int r = 0; r < 3; ++r) gradient[r] = FT(sign_ * gx[r]);
   }
 
-  // Value, voxel-coordinate gradient and, with `Hessian`, the Hessian (xx, xy, xz, yy, yz, zz):
-  // sums over x first, then y, then z, carrying only the products each later derivative needs.
-  // Without the Hessian the other sums are the same, in the same order (the same values).
-  template <bool Hessian>
+  // The spline's value, and up to `Order` 1 its voxel-coordinate gradient, up to 2 its Hessian
+  // (xx, xy, xz, yy, yz, zz): sums over x first, then y, then z, carrying only the products each
+  // later derivative needs. Each sum takes its terms in the same order whatever `Order` is (the
+  // same values from value(), value_and_gradient() and derivatives()).
+  template <int Order>
   void evaluate(const double u[3], double& v, double g[3], double h[6]) const
   {
     internal::Cubic_bspline_weights wt[3];
     const Coefficient* c0 = coef_->data() + support(u, wt);
     const internal::Cubic_bspline_weights &wx = wt[0], &wy = wt[1], &wz = wt[2];
-    v = g[0] = g[1] = g[2] = 0;
-    if constexpr(Hessian)
+    v = 0;
+    if constexpr(Order >= 1) g[0] = g[1] = g[2] = 0;
+    if constexpr(Order >= 2)
       for(int q = 0; q < 6; ++q) h[q] = 0;
     for(int mz = 0; mz < 4; ++mz) {
       double b = 0, bx = 0, by = 0, bxx = 0, bxy = 0, byy = 0;
@@ -492,31 +478,36 @@ private:
         for(int mx = 0; mx < 4; ++mx) {
           const double cv = double(row[mx]);
           a += cv * wx.w[mx];
-          ax += cv * wx.d[mx];
-          if constexpr(Hessian) axx += cv * wx.dd[mx];
+          if constexpr(Order >= 1) ax += cv * wx.d[mx];
+          if constexpr(Order >= 2) axx += cv * wx.dd[mx];
         }
         b += a * wy.w[my];
-        bx += ax * wy.w[my];
-        by += a * wy.d[my];
-        if constexpr(Hessian) {
+        if constexpr(Order >= 1) {
+          bx += ax * wy.w[my];
+          by += a * wy.d[my];
+        }
+        if constexpr(Order >= 2) {
           bxx += axx * wy.w[my];
           bxy += ax * wy.d[my];
           byy += a * wy.dd[my];
         }
       }
-      const double z0 = wz.w[mz], z1 = wz.d[mz];
+      const double z0 = wz.w[mz];
       v += b * z0;
-      g[0] += bx * z0;
-      g[1] += by * z0;
-      g[2] += b * z1;
-      if constexpr(Hessian) {
-        const double z2 = wz.dd[mz];
-        h[0] += bxx * z0;
-        h[1] += bxy * z0;
-        h[2] += bx * z1;
-        h[3] += byy * z0;
-        h[4] += by * z1;
-        h[5] += b * z2;
+      if constexpr(Order >= 1) {
+        const double z1 = wz.d[mz];
+        g[0] += bx * z0;
+        g[1] += by * z0;
+        g[2] += b * z1;
+        if constexpr(Order >= 2) {
+          const double z2 = wz.dd[mz];
+          h[0] += bxx * z0;
+          h[1] += bxy * z0;
+          h[2] += bx * z1;
+          h[3] += byy * z0;
+          h[4] += by * z1;
+          h[5] += b * z2;
+        }
       }
     }
   }
