@@ -934,8 +934,12 @@ TEST(FrontWidth, SameFixedPointAsThePlainMethod2dWithLabels)
       expect_same_fixed_point(g, plain, f, width);
       // Bit for bit the same for any number of threads, as without a window.
       expect_same_fields(g, f, run(width, sources, 1), "front width, 1 vs 2 threads");
-      if(width < 4) {
+      // One slot: the window changes the order of the updates. Two slots: it is not used.
+      if(sources == 1 && width < 4) {
         EXPECT_NE(f.statistics().node_updates, plain.statistics().node_updates) << "width " << width;
+      }
+      if(sources > 1) {
+        EXPECT_EQ(f.statistics().node_updates, plain.statistics().node_updates) << "width " << width;
       }
     }
   }
@@ -960,6 +964,35 @@ TEST(FrontWidth, SavesUpdatesOnTheTorusCurvatureMetric)
   EXPECT_LT(double(narrow.statistics().node_updates), 0.7 * double(plain.statistics().node_updates));
   EXPECT_EQ(by_default.statistics().node_updates, narrow.statistics().node_updates);
   expect_same_fields(g, narrow, by_default, "default vs width 1");
+}
+
+// Several label slots: the metric's default width (1 here) must not hold the fronts back. With the
+// window on the smallest slot value, the front of one label waited for nodes whose smallest value
+// came from another label: the 4-slot Voronoi solve of a 200^2 torus segmentation took 456,504
+// iterations instead of 264. The cap (10 times the plain method's iterations) keeps a regression
+// from running for minutes; the window is off with several slots, so the solves are the same.
+TEST(FrontWidth, SeveralSlotsAreNotHeldBackOnTheTorusCurvatureMetric)
+{
+  const AG::Torus<Traits> torus(2, 1);
+  const Grid2 g = AG::make_parameter_grid(torus, 120, 120);
+  const AG::Curvature_tensor_metric<AG::Torus<Traits>> mc(torus, 0.1);
+  const std::vector<Vec2> src = {Vec2(0.1, 0.2), Vec2(2.0, 0.5), Vec2(4.0, 3.0), Vec2(5.5, 5.0),
+                                 Vec2(1.0, 4.0), Vec2(3.0, 1.5)};
+  auto run = [&](double width, std::size_t cap) {
+    Fim<Grid2, AG::Curvature_tensor_metric<AG::Torus<Traits>>, CGAL::Parallel_tag> fim(g, mc);
+    for(std::size_t i = 0; i < src.size(); ++i) fim.add_source(src[i], int(i));
+    AG::Fim_options<double> o;
+    o.front_width = width;
+    o.label_slots = 4;
+    o.max_iterations = cap;
+    return fim.solve(o);
+  };
+  const auto plain = run(inf, std::numeric_limits<std::size_t>::max());
+  ASSERT_TRUE(plain.statistics().converged);
+  const auto by_default = run(-1, 10 * plain.statistics().iterations);
+  ASSERT_TRUE(by_default.statistics().converged) << by_default.statistics().iterations << " iterations";
+  EXPECT_EQ(by_default.statistics().iterations, plain.statistics().iterations);
+  expect_same_fields(g, plain, by_default, "4 slots, default width vs plain");
 }
 
 // In 3D too (a constant tensor, non-causal simplices, 2 labels).

@@ -84,6 +84,10 @@ public:
   static constexpr int block_side = 1 << block_bits;
   /// The number of slots in a block.
   static constexpr std::size_t block_size = std::size_t(1) << (D * block_bits);
+  /// The solver's default number of passes per block visit when it uses a front window
+  /// (`Fim_options::max_block_sweeps`): 2 in 2D, where the second, backward pass over a 32 x 32
+  /// block halves the iterations, and 1 in 3D, where it raises the updates per node by half.
+  static constexpr int default_block_sweeps = (D == 2) ? 2 : 1;
   /// The index returned for a missing node.
   static constexpr Node_index null_node = (std::numeric_limits<Node_index>::max)();
 

@@ -154,7 +154,7 @@ public:
   /*!
   Solves from the sources added so far.
   \throws Invalid_input if there is no source or an option is invalid (tolerance negative or
-  NaN, stop distance NaN or negative, label slots outside 0..4, sweeps below 1).
+  NaN, stop distance NaN or negative, label slots outside 0..4, block sweeps 0).
   */
   Field solve(const Fim_options<FT>& options = Fim_options<FT>()) const
   {
@@ -191,6 +191,19 @@ private:
   struct Default_front_width<F, std::void_t<decltype(F::default_front_width)>>
   {
     static double value() { return double(F::default_front_width); }
+  };
+
+  // The discretization's default number of passes per block visit, if it has one (the concept
+  // does not require it).
+  template <class G, class = void>
+  struct Default_block_sweeps
+  {
+    static int value() { return 1; }
+  };
+  template <class G>
+  struct Default_block_sweeps<G, std::void_t<decltype(G::default_block_sweeps)>>
+  {
+    static int value() { return int(G::default_block_sweeps); }
   };
 
   // The front window of `Fim_options::front_width`, in distance units.
@@ -234,8 +247,8 @@ private:
       throw Invalid_input("stop distance " + std::to_string(CGAL::to_double(o.stop_distance)) + " must be >= 0");
     if(o.label_slots < 0 || o.label_slots > 4)
       throw Invalid_input("label slots " + std::to_string(o.label_slots) + " must be in 0..4");
-    if(o.max_block_sweeps < 1)
-      throw Invalid_input("max block sweeps " + std::to_string(o.max_block_sweeps) + " must be >= 1");
+    if(o.max_block_sweeps == 0)
+      throw Invalid_input("max block sweeps 0: give at least 1, or a negative value for the discretization's default");
     if(!(o.initialization_radius >= FT(0)) || !std::isfinite(CGAL::to_double(o.initialization_radius)))
       throw Invalid_input("initialization radius " + std::to_string(CGAL::to_double(o.initialization_radius)) +
                           " must be finite and >= 0");
@@ -314,6 +327,9 @@ private:
     // above which active nodes wait in this iteration: the smallest value of an active node at
     // the end of the previous one, plus the window. Both are infinite without a window.
     FT window, threshold = std::numeric_limits<FT>::infinity();
+    // Passes per block visit: `Fim_options::max_block_sweeps`, or by default the discretization's
+    // default with a front window and one pass without.
+    int sweeps = 1;
 
     Run(const Fast_iterative_method& f, const Fim_options<FT>& o)
       : fim(f), opt(o), d(*f.d_), up(f.update_),
@@ -337,12 +353,22 @@ private:
       std::sort(labels.begin(), labels.end());
       labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
       K = opt.label_slots > 0 ? opt.label_slots : (labels.size() > 1 ? 2 : 1);
+      // With several slots a node's slots follow the fronts of different labels, and the window
+      // (on its smallest value) would hold back the fronts of the others: it is not used then.
+      // (Measured: the 4-slot Voronoi solve of a 200^2 torus segmentation took 456,504
+      // iterations with it, against 264 without.)
+      if(K > 1) window = inf;
+      // Without a window further passes run ahead of the front (torus, curvature metric, 1000^2:
+      // 3.8 updates per node with one pass, 18 with two).
+      sweeps = opt.max_block_sweeps > 0 ? opt.max_block_sweeps
+                                        : (window < inf ? Default_block_sweeps<Discretization>::value() : 1);
       slots = d.number_of_slots();
       nblocks = d.number_of_blocks();
       single = (K == 1 && labels.size() == 1);
       single_label = labels.front();
       // (Large arrays, written at once: in huge pages where the system gives them, see large_arrays.h.)
-      internal::assign_large(cur_v, slots * K, inf);
+      // (One slot more, at infinity: read for missing stencil vertices.)
+      internal::assign_large(cur_v, slots * K + K, inf);
       if(!single) internal::assign_large(cur_l, slots * K, std::int32_t(-1));
       internal::assign_large(state, slots, std::uint8_t(ABSENT));
       const std::uint8_t* region = opt.region ? opt.region->data() : nullptr;
@@ -474,6 +500,39 @@ private:
       return change;
     }
 
+    // The labels whose values decreased at a node in one update, with their new values.
+    struct Label_changes
+    {
+      int size = 0;
+      std::int32_t label[max_slots];
+      FT value[max_slots];
+      void add(std::int32_t l, FT v)
+      {
+        label[size] = l;
+        value[size] = v;
+        ++size;
+      }
+    };
+
+    // Whether the stencil vertex i, whose K slots are vals[i K ..] and labs[i K ..], can take one of
+    // the changed labels through a causal simplex: where it has the label, only below its value
+    // there; where it has not, only below its last slot (infinity if it has a free slot).
+    bool may_take(int i, const Label_changes& ch, const FT* vals, const std::int32_t* labs) const
+    {
+      for(int c = 0; c < ch.size; ++c) {
+        FT here = vals[i * K + K - 1];
+        bool has = false;
+        for(int k = 0; k < K && !has; ++k)
+          if(labs[i * K + k] == ch.label[c]) {
+            here = vals[i * K + k];
+            has = true;
+          }
+        // (Not above, when new: merge_slot() breaks ties by label.)
+        if(has ? ch.value[c] < here : !(ch.value[c] > here)) return true;
+      }
+      return false;
+    }
+
     // Evaluates node n of block b from the simplices touching the vertices in `changed`. On a
     // decrease, records the changed vertex in the dirty masks of the dependents that may
     // improve. Returns the decrease (0 if none; infinity if a label is new at n).
@@ -483,32 +542,40 @@ private:
       std::int32_t labs[Local_update::max_vertices * max_slots];
       FT* mv = &next_v[std::size_t(n) * K];
       FT change(0);
+      Label_changes ch;
       if(single) {
         // One source label, one slot: no labels to read or compare.
+        // Without a branch: a missing vertex reads the slot past the last (infinity in both
+        // arrays), a vertex of another block reads cur_v.
+        const FT* const own = next_v.data();
+        const FT* const other = cur_v.data();
+        const Node_index past = Node_index(slots);
         for(int i = 0; i < nv; ++i) {
-          const Node_index id = ids[i];
-          vals[i] = id == Discretization::null_node ? inf
-                    : (Discretization::block_of(id) == b ? next_v[id] : cur_v[id]);
+          const Node_index id = ids[i] == Discretization::null_node ? past : ids[i];
+          const FT* src = Discretization::block_of(id) == b ? own : other;
+          vals[i] = src[id];
         }
         const FT c = up.evaluate(n, vals, mv[0], changed);
         if(!(c < mv[0] && c <= cutoff)) return FT(0);
         change = mv[0] - c;
         mv[0] = c;
       } else {
-        change = update_general(n, b, nv, ids, vals, labs, changed);
+        change = update_general(n, b, nv, ids, vals, labs, changed, ch);
       }
       if(!(change > FT(0))) return FT(0);
       visit.changed.push_back(n);
       // The stencil is symmetric: the nodes that read n are its stencil vertices. Those whose
       // value is already below n's can only improve through a non-causal simplex. (Their values
-      // are still those read into `vals`: only n changed since.)
+      // are still those read into `vals`: only n changed since.) With labels the same holds per
+      // changed label (`may_take()`); the unchanged labels of n are no reason to revisit them.
       const FT vn = mv[0];
       for(int i = 0; i < nv; ++i) {
         const Node_index m = ids[i];
         if(m == Discretization::null_node || !updatable(m)) continue;
         const std::size_t nb = Discretization::block_of(m);
         const int back = up.reverse_index(n, i);
-        if(!(vn < vals[i * K + K - 1]) && !up.may_depend_downwind(m, back)) continue;
+        const bool causal_gain = single ? vn < vals[i] : may_take(i, ch, vals, labs);
+        if(!causal_gain && !up.may_depend_downwind(m, back)) continue;
         const std::uint32_t bit = std::uint32_t(1) << back;
         if(nb == b)
           dirty[m] |= bit;
@@ -520,7 +587,7 @@ private:
 
     // The update with labels: read every slot of the stencil vertices.
     FT update_general(Node_index n, std::size_t b, int nv, const Node_index* ids, FT* vals,
-                      std::int32_t* labs, std::uint32_t changed)
+                      std::int32_t* labs, std::uint32_t changed, Label_changes& ch)
     {
       for(int i = 0; i < nv; ++i) {
         const Node_index id = ids[i];
@@ -552,9 +619,12 @@ private:
         // Fast path: one label around n and one slot.
         if(lab < 0 || is_frozen(n, lab)) return FT(0);
         FT c = up.evaluate(n, vals, mv[0], changed);
-        if(c < mv[0] && c <= cutoff) change = merge_slot(mv, ml, lab, c);
+        if(c < mv[0] && c <= cutoff) {
+          change = merge_slot(mv, ml, lab, c);
+          if(change > FT(0)) ch.add(lab, c);
+        }
       } else {
-        change = update_labels(n, nv, vals, labs, mv, ml, changed);
+        change = update_labels(n, nv, vals, labs, mv, ml, changed, ch);
       }
       return change;
     }
@@ -578,7 +648,7 @@ private:
     // The general update: one evaluation per label present around n, each from that label's
     // values only.
     FT update_labels(Node_index n, int nv, const FT* vals, const std::int32_t* labs, FT* mv,
-                     std::int32_t* ml, std::uint32_t changed) const
+                     std::int32_t* ml, std::uint32_t changed, Label_changes& ch) const
     {
       std::int32_t seen[Local_update::max_vertices * max_slots];
       int ns = 0;
@@ -587,6 +657,10 @@ private:
       std::sort(seen, seen + ns);
       FT change(0);
       FT vv[Local_update::max_vertices];
+      FT old_v[max_slots];
+      std::int32_t old_l[max_slots];
+      std::copy(mv, mv + K, old_v);
+      std::copy(ml, ml + K, old_l);
       for(int s = 0; s < ns; ++s) {
         const std::int32_t lab = seen[s];
         if(is_frozen(n, lab)) continue;
@@ -607,6 +681,12 @@ private:
         // A label new at n has never been evaluated here: look at all its simplices.
         FT c = up.evaluate(n, vv, bestl, present ? changed : ~std::uint32_t(0));
         if(c < bestl && c <= cutoff) change = (std::max)(change, merge_slot(mv, ml, lab, c));
+      }
+      // The changes: the labels now in the slots that are new or lower (a label that came in and
+      // was pushed out again by a nearer one is not at n any more).
+      for(int k = 0; k < K && ml[k] >= 0; ++k) {
+        const std::int32_t* o = std::find(old_l, old_l + K, ml[k]);
+        if(o == old_l + K || mv[k] < old_v[o - old_l]) ch.add(ml[k], mv[k]);
       }
       return change;
     }
@@ -659,7 +739,7 @@ private:
           if(wb[w]) return true;
         return false;
       };
-      for(int pass = 0; pass < opt.max_block_sweeps && busy(); ++pass) {
+      for(int pass = 0; pass < sweeps && busy(); ++pass) {
         // Alternate directions; visit the nodes with work in index order (bits set during the
         // pass ahead of the current node are taken in the same pass).
         if(pass % 2 == 0) {
@@ -804,7 +884,10 @@ private:
     {
       // One slot: hand the value array over instead of copying it.
       std::vector<FT> values;
-      if(K == 1) values = std::move(cur_v);
+      if(K == 1) {
+        values = std::move(cur_v);
+        values.resize(slots);
+      }
       else internal::assign_large(values, slots, inf);
       std::vector<std::int32_t> labels;
       internal::assign_large(labels, slots, std::int32_t(-1));

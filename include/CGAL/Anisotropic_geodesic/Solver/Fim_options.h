@@ -95,9 +95,16 @@ struct Fim_options
   /// the `log(1/h)` error of point sources.
   FT initialization_radius = FT(0);
   /// Passes over the working nodes of a block per iteration, at most (alternating directions).
-  /// One pass (the default) gives the fewest updates per node; more passes need fewer
-  /// iterations, which can pay when blocks are many and small.
-  int max_block_sweeps = 1;
+  /// More passes need fewer iterations but may update nodes ahead of the front more often. A
+  /// negative value (the default) takes, when the solve has a front window (`front_width` finite,
+  /// one label slot), the discretization's `default_block_sweeps` if it has one, and otherwise 1;
+  /// zero is an error. `Regular_grid` has 2 in 2D and 1 in 3D. Measured on 2 cores
+  /// (`bench_parametric`, curvature metric, width 1): on 2D grids the second, backward pass halves
+  /// the iterations (face-like surface, 100^2: 122 to 60) and takes 5 to 10% off the solve at
+  /// 100^2 and 1000^2. Without a window it runs ahead of the front (torus, 1000^2: 3.8 updates per
+  /// node with one pass, 18 with two); on the 3D band of the brain it raises the updates per node
+  /// from 4.7 to 7.7, and on meshes from 4.0 to 11.
+  int max_block_sweeps = -1;
   /// How far ahead of the front nodes may converge, in units of the local update's
   /// `max_step_cost()`: an active node whose value exceeds the smallest value of an active node by
   /// more than `front_width * max_step_cost()` is still updated when its inputs change, but it
@@ -117,7 +124,10 @@ struct Fim_options
   /// negative value (the default) takes the tensor field's `default_front_width` if it has one
   /// (1 for the parametric surfaces' metrics `Curvature_tensor_metric`,
   /// `Difference_curvature_tensor_metric` and `Isotropic_surface_metric`), else infinity. NaN is
-  /// an error.
+  /// an error. With more than one label slot (`label_slots`) the width is not used: a node's slots
+  /// follow the fronts of different labels, and a window on its smallest value would hold back
+  /// the others (on the Voronoi solve of a torus segmentation, with 4 slots: 456,504 iterations
+  /// instead of 264).
   FT front_width = FT(-1);
   /// Called after each iteration; return `false` to stop the solve.
   std::function<bool(const Fim_progress&)> progress;
