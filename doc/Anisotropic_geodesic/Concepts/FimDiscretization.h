@@ -59,6 +59,15 @@ public:
   */
   static const std::size_t block_size;
 
+  /*!
+  The number of passes over a block per visit that `Fast_iterative_method` makes when
+  `Fim_options::max_block_sweeps` is left at its default (negative) and the solve uses a front
+  window (`Fim_options::front_width` finite, one label slot). Optional: without it, and without a
+  window, the solver makes one pass. `Regular_grid` sets 2 in 2D (measured to halve the
+  iterations) and 1 in 3D; `Triangle_mesh_domain` does not set it.
+  */
+  static constexpr int default_block_sweeps = unspecified_value;
+
   /// @}
 
   /// \name Nodes and Blocks
