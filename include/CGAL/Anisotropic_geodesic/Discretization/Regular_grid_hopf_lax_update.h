@@ -415,8 +415,10 @@ public:
       for(int w = 0; w < 2; ++w)
         for(std::uint64_t b = triples[w]; b; b &= b - 1) {
           const std::size_t t = std::size_t(64 * w + __builtin_ctzll(b));
-          if(evaluate_triple(t, gram, bound, v, best))
-            for(int e : triple_pairs_[t]) pairs[e >> 6] &= ~(std::uint64_t(1) << (e & 63));
+          const int clear = evaluate_triple(t, gram, bound, v, best);
+          const auto& tp = triple_pairs_[t];
+          for(int e = 0; e < 3; ++e)
+            if((clear >> e) & 1) pairs[tp[e] >> 6] &= ~(std::uint64_t(1) << (tp[e] & 63));
         }
       keep_reaching(pairs, vertex_pairs_, constant_ ? min_pair_lb_ : lowest(bound, min_pair_euclid_, min_pair_axis_));
     }
@@ -675,25 +677,35 @@ private:
     internal::hopf_lax_simplex<FT, 2>(adj, vv, det, best, best);
   }
 
-  // Returns true if the triple's interior solution was accepted: then no edge of it can do better.
-  bool evaluate_triple(std::size_t s, Gram& gram, const Bound& bound, const FT* v, FT& best) const
+  // Returns the edges of the triple (bit e for triple_pairs_[s][e], the edge (t_e, t_e+1)) that
+  // need no evaluation: all three if the interior solution was accepted (it is the minimum over
+  // the closed triangle); the two edges at vertex t_j if the minimiser over the triangle's plane
+  // has only its coordinate j negative (the minimum over the triangle is on the opposite edge,
+  // see `internal::hopf_lax_simplex`). Measured on the brain band: ... 
+  int evaluate_triple(std::size_t s, Gram& gram, const Bound& bound, const FT* v, FT& best) const
   {
     const FT inf = std::numeric_limits<FT>::infinity();
     const auto& t = stencil_.triples[s];
     FT vv[3] = {v[t[0]], v[t[1]], v[t[2]]};
     if(!(vv[0] < inf && vv[1] < inf && vv[2] < inf) ||
        (std::min)({vv[0], vv[1], vv[2]}) + (constant_ ? triple_lb_[s] : distance_bound(bound, triple_euclid_[s], triple_axis_[s])) >= best)
-      return false;
+      return 0;
+    std::uint32_t outside = 0;
+    internal::Simplex_solve r;
     if(constant_) {
       const FT* q = &triple_q_[13 * s];
-      return internal::hopf_lax_simplex<FT, 3>(q, q + 9, q[12], vv, FT(1), best, best) !=
-             internal::Simplex_solve::rejected;
+      r = internal::hopf_lax_simplex<FT, 3>(q, q + 9, q[12], vv, FT(1), best, best, &outside);
+    } else {
+      FT gm[9], adj[9];
+      triple_gram(s, gram, gm);
+      const FT det = internal::adjugate_gram_3(gm, adj);
+      if(!(det > FT(0))) return 0;
+      r = internal::hopf_lax_simplex<FT, 3>(adj, vv, det, best, best, &outside);
     }
-    FT gm[9], adj[9];
-    triple_gram(s, gram, gm);
-    const FT det = internal::adjugate_gram_3(gm, adj);
-    if(!(det > FT(0))) return false;
-    return internal::hopf_lax_simplex<FT, 3>(adj, vv, det, best, best) != internal::Simplex_solve::rejected;
+    if(r != internal::Simplex_solve::rejected) return 7;
+    // One vertex j outside: the edges at t_j (bits j and j + 2 mod 3).
+    static constexpr int edges_at[8] = {0, 5, 3, 0, 6, 0, 0, 0};
+    return edges_at[outside & 7];
   }
 
   // The full 3 x 3 Gram matrix of triple s (row-major).

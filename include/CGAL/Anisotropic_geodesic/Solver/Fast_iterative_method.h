@@ -307,7 +307,8 @@ private:
       std::uint32_t dirty_bits;
       bool check;
     };
-    struct Visit
+    // (Aligned: the visits of two threads share no cache line; `updates` is written at every node.)
+    struct alignas(64) Visit
     {
       std::vector<Node_index> changed;
       std::vector<Message> messages;

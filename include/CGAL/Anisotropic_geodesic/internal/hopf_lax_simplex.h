@@ -49,11 +49,21 @@ namespace internal {
 // With s = sqrt(disc) >= 0 the root is t = (b + s) / a, and each test on t is a comparison of
 // s with a quantity free of s: both tests are made on squares, so that the square root and the
 // division are paid only for a solution that improves `best` (most simplices do not).
+//
+// If `outside` is given, it receives, when the quadratic has a root, the bit set of the
+// vertices i whose barycentric coordinate in the minimiser over the simplex's affine hull is
+// negative ((Q (g 1 - v))_i < 0, the coordinates being Q (g 1 - v) / s), and 0 otherwise (no
+// root, or s = 0: nothing is known of the minimiser).
+// The function is strictly convex on the affine hull, so with a single such vertex i the minimum
+// over the closed simplex lies on the facet opposite i: the facets that contain i cannot do
+// better (used by the 3D grid update to skip edges).
 enum class Simplex_solve { rejected, not_below, below };
 
 template <class FT, int m>
-inline Simplex_solve hopf_lax_simplex(const FT* Q, const FT* q1, FT a, const FT* v, FT rhs, FT best, FT& out)
+inline Simplex_solve hopf_lax_simplex(const FT* Q, const FT* q1, FT a, const FT* v, FT rhs, FT best, FT& out,
+                                      std::uint32_t* outside = nullptr)
 {
+  if(outside) *outside = 0;
   FT vmin = v[0];
   for(int i = 1; i < m; ++i)
     vmin = (std::min)(vmin, v[i]);
@@ -76,14 +86,17 @@ inline Simplex_solve hopf_lax_simplex(const FT* Q, const FT* q1, FT a, const FT*
     return Simplex_solve::rejected;
   // Interior: t q1_i >= qw_i for all i, i.e. s q1_i >= r_i = a qw_i - b q1_i. (One branch for
   // all i: the outcome is hard to predict.)
-  bool interior = true;
+  std::uint32_t out_of = 0;
   for(int i = 0; i < m; ++i) {
     const FT r = a * qw[i] - b * q1[i];
     const FT sq = disc * (q1[i] * q1[i]), rr = r * r;
-    interior &= q1[i] > FT(0) ? (r <= FT(0)) | (sq >= rr) : (r <= FT(0)) & (sq <= rr);
+    const bool in = q1[i] > FT(0) ? (r <= FT(0)) | (sq >= rr) : (r <= FT(0)) & (sq <= rr);
+    out_of |= std::uint32_t(!in) << i;
   }
-  if(!interior)
+  if(out_of) {
+    if(outside && disc > FT(0)) *outside = out_of;  // (with s = 0 the coordinates have no sign)
     return Simplex_solve::rejected;
+  }
   // Below best: t < best - vmin, i.e. s < R = a (best - vmin) - b.
   const FT R = a * (best - vmin) - b;
   if(!(R > FT(0)) || !(disc < R * R))
@@ -97,7 +110,8 @@ inline Simplex_solve hopf_lax_simplex(const FT* Q, const FT* q1, FT a, const FT*
 
 // The same with the row sums computed here.
 template <class FT, int m>
-inline Simplex_solve hopf_lax_simplex(const FT* Q, const FT* v, FT rhs, FT best, FT& out)
+inline Simplex_solve hopf_lax_simplex(const FT* Q, const FT* v, FT rhs, FT best, FT& out,
+                                      std::uint32_t* outside = nullptr)
 {
   FT q1[m], a(0);
   for(int i = 0; i < m; ++i) {
@@ -107,7 +121,7 @@ inline Simplex_solve hopf_lax_simplex(const FT* Q, const FT* v, FT rhs, FT best,
     q1[i] = s1;
     a += s1;
   }
-  return hopf_lax_simplex<FT, m>(Q, q1, a, v, rhs, best, out);
+  return hopf_lax_simplex<FT, m>(Q, q1, a, v, rhs, best, out, outside);
 }
 
 // Bit i set where v[i] < t, for i < n <= 32 (false for a NaN, as the comparison). Two values per
