@@ -247,12 +247,12 @@ public:
       double lmax = 0, lmin = 0;
       const_data_.n = internal::pack<FT, D>(internal::checked_spd_inverse<FT, D>(
           M, [] { return std::string("every node (constant field)"); }, &lmax, &lmin));
-      const_data_.scale = FT(1) / CGAL::sqrt(FT(lmax));
+      set_bounds(const_data_, lmax);
       max_step_ = longest / std::sqrt(lmin);
       build_constant_tables();
       min_pair_lb_ = smallest(pair_lb_);
       min_triple_lb_ = smallest(triple_lb_);
-      const_data_.mask = noncausal_vertices(const_data_.n);
+      const_mask_ = noncausal_vertices(const_data_.n);
     } else {
       const std::size_t nblocks = g.number_of_blocks();
       // A narrow band fills its bricks to about a half: when at most 3/4 of the slots are nodes the
@@ -272,6 +272,7 @@ public:
       // (Node_data's constructor leaves it uninitialised: the threads below write each record
       // first, so its pages are also mapped by them, not by this thread.)
       internal::resize_large(data_, compact ? g.number_of_nodes() : g.number_of_slots());
+      internal::resize_large(mask_, data_.size());
       // (Filled with assign(): the sized constructor here draws a false -Wfree-nonheap-object from GCC 12.)
       std::vector<double> block_step;
       block_step.assign(nblocks, 0.0);
@@ -284,17 +285,21 @@ public:
           const bool node = g.is_node(n);
           if(compact) record_of_[n] = node ? record : std::uint32_t(-1);
           if(!node) {
-            if(!compact) data_[n] = Node_data(Packed{}, FT(0), 0);  // never read; defined all the same
+            if(!compact) {  // never read; defined all the same
+              data_[n] = Node_data(Packed{});
+              mask_[n] = 0;
+            }
             continue;
           }
-          Node_data& nd = data_[compact ? std::size_t(record++) : std::size_t(n)];
+          const std::size_t r = compact ? std::size_t(record++) : std::size_t(n);
+          Node_data& nd = data_[r];
           Eigen::Matrix<FT, D, D> M = m(n, g.coordinates(n));
           double lmax = 0, lmin = 0;
           nd.n = internal::pack<FT, D>(
               internal::checked_spd_inverse<FT, D>(M, [&] { return g.describe(n); }, &lmax, &lmin));
-          nd.scale = FT(1) / CGAL::sqrt(FT(lmax));
+          set_bounds(nd, lmax);
           step = (std::max)(step, longest / std::sqrt(lmin));
-          nd.mask = noncausal_vertices(nd.n);
+          mask_[r] = noncausal_vertices(nd.n);
         }
         block_step[b] = step;
       });
@@ -364,7 +369,7 @@ public:
   {
     changed &= all_vertices_;
     const Node_data& nd = data(n);
-    const FT scale = nd.scale;
+    const FT scale = FT(nd.scale);
     Gram gram(nd.n);  // the Gram entries of this node, computed when first needed
     for(std::uint32_t bits = changed; bits; bits &= bits - 1) {
       const int i = __builtin_ctz(bits);
@@ -396,7 +401,8 @@ public:
       // distance bound of all simplices: 40% of those with a changed vertex, found without a
       // branch for each of the others, and the planes of the faces give sharper bounds. (In 2D,
       // with few simplices per node, both cost more than they save.)
-      if(!constant_) axis_factors(nd.n, bound.r);
+      if(!constant_)
+        for(int a = 0; a < D; ++a) bound.r[a] = FT(nd.r[a]);
       const int nv = int(y_.size());
       auto keep_reaching = [&](Bits& set, const std::vector<Bits>& of_vertex, FT lowest_bound) {
         const std::uint32_t low = internal::below_mask(v, nv, FT(best - lowest_bound));
@@ -452,7 +458,8 @@ public:
   */
   bool may_depend_downwind(Node_index m, int j) const
   {
-    const std::uint32_t mask = data(m).mask;
+    const std::uint32_t mask =
+        constant_ ? const_mask_ : mask_[record_of_.empty() ? std::size_t(m) : std::size_t(record_of_[m])];
     return (mask >> j) & 1u;
   }
 
@@ -485,16 +492,41 @@ private:
 
   typedef std::array<FT, D> Axis_offsets;  // per axis: c with every vertex at x_a >= c > 0 (or <= -c); 0 if none
 
-  // What the update reads of a node, in one record: the dual tensor N = M^-1, the bound
-  // sqrt(lambda_min(N)) of its costs per unit length and its non-causal vertices.
+  // What the update reads of a node, in one record: the dual tensor N = M^-1 and the factors of
+  // its distance bounds (`Bound`): sqrt(lambda_min(N)) and, in 3D, 1 / sqrt(M_aa). The bounds only
+  // decide which simplices are skipped, so they are stored in single precision, rounded down:
+  // in 3D the record keeps 64 bytes, and the square roots and divisions are not paid at every
+  // evaluation. (The non-causal vertices are in a separate array, `mask_`: they are read for the
+  // neighbours of a changed node, where a dense array of 4 bytes per node is more cache-friendly.)
   struct Node_data
   {
     Node_data() {}  // uninitialised (see the constructor)
-    Node_data(const Packed& p, FT s, std::uint32_t k) : n(p), scale(s), mask(k) {}
+    explicit Node_data(const Packed& p) : n(p), scale(0), r{} {}
     Packed n;
-    FT scale;
-    std::uint32_t mask;
+    float scale;
+    float r[D == 3 ? 3 : 1];  // (unused in 2D)
   };
+
+  // x rounded down to single precision (x >= 0): a lower bound stays one.
+  static float lower_float(double x)
+  {
+    float f = float(x);
+    if(double(f) > x) f = std::nextafter(f, 0.0f);
+    return f;
+  }
+
+  // The bound factors of a record whose tensor M has largest eigenvalue lmax.
+  static void set_bounds(Node_data& nd, double lmax)
+  {
+    nd.scale = lower_float(1.0 / std::sqrt(lmax));
+    if constexpr(D == 3) {
+      FT r[3];
+      axis_factors(nd.n, r);
+      for(int a = 0; a < 3; ++a) nd.r[a] = lower_float(CGAL::to_double(r[a]));
+    } else {
+      nd.r[0] = 0;
+    }
+  }
 
   const Node_data& data(Node_index n) const
   {
@@ -681,7 +713,8 @@ private:
   // need no evaluation: all three if the interior solution was accepted (it is the minimum over
   // the closed triangle); the two edges at vertex t_j if the minimiser over the triangle's plane
   // has only its coordinate j negative (the minimum over the triangle is on the opposite edge,
-  // see `internal::hopf_lax_simplex`). Measured on the brain band: ... 
+  // see `internal::hopf_lax_simplex`). On the brain band of the demo: 1.6 edge solves per
+  // evaluation instead of 4.2, for 4.7 triangle solves (of which 0.4 are accepted).
   int evaluate_triple(std::size_t s, Gram& gram, const Bound& bound, const FT* v, FT& best) const
   {
     const FT inf = std::numeric_limits<FT>::infinity();
@@ -858,8 +891,10 @@ private:
   std::vector<std::uint32_t> half_pair_mask_;
   Bits half_pairs_valid_{0, 0};
   bool constant_ = false;
-  Node_data const_data_{Packed{}, FT(0), 0};
+  Node_data const_data_{Packed{}};
+  std::uint32_t const_mask_ = 0;
   std::vector<Node_data> data_;          // per slot, or per node with record_of_
+  std::vector<std::uint32_t> mask_;      // the non-causal vertices, indexed as data_
   std::vector<std::uint32_t> record_of_;  // slot -> record of a sparse grid (empty if dense)
   double max_step_ = 0;
   std::vector<FT> pair_euclid_, triple_euclid_, pair_lb_;
