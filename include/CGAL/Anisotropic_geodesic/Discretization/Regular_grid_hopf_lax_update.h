@@ -304,6 +304,12 @@ public:
         block_step[b] = step;
       });
       for(double st : block_step) max_step_ = (std::max)(max_step_, st);
+      // With the implicit metric every vertex of every node is in a non-causal simplex (its
+      // normal direction is slow): then `may_depend_downwind()` need not read the masks.
+      std::uint32_t all = all_vertices_;
+      for(std::size_t r = 0; r < data_.size(); ++r)
+        if(compact || g.is_node(Node_index(r))) all &= mask_[r];
+      all_noncausal_ = all == all_vertices_;
     }
   }
 
@@ -458,6 +464,7 @@ public:
   */
   bool may_depend_downwind(Node_index m, int j) const
   {
+    if(all_noncausal_) return true;
     const std::uint32_t mask =
         constant_ ? const_mask_ : mask_[record_of_.empty() ? std::size_t(m) : std::size_t(record_of_[m])];
     return (mask >> j) & 1u;
@@ -893,6 +900,7 @@ private:
   bool constant_ = false;
   Node_data const_data_{Packed{}};
   std::uint32_t const_mask_ = 0;
+  bool all_noncausal_ = false;  // every vertex of every node non-causal (the masks are not read)
   std::vector<Node_data> data_;          // per slot, or per node with record_of_
   std::vector<std::uint32_t> mask_;      // the non-causal vertices, indexed as data_
   std::vector<std::uint32_t> record_of_;  // slot -> record of a sparse grid (empty if dense)
