@@ -105,8 +105,9 @@ struct Implicit_band_options
   `+infinity` disables the culling (every node of the bounding grid is evaluated).
   */
   FT lipschitz = FT(1.5);
-  /// Whether the nodes of the candidate bricks are evaluated on TBB threads (when TBB is linked;
-  /// the oracle is then called from several threads at once). The band is the same either way.
+  /// Whether the nodes of the candidate bricks are evaluated, and the bricks culled with the
+  /// oracle's `bounds_on_box()` if it has one, on TBB threads (when TBB is linked; the oracle is
+  /// then called from several threads at once). The band is the same either way.
   bool parallel = true;
 };
 
@@ -232,8 +233,9 @@ make_implicit_band(const Oracle& oracle, int N,
   auto finite = [](const FT& v) { return std::isfinite(CGAL::to_double(v)); };
   if(cull) {
     if constexpr(internal::Has_bounds_on_box<Oracle>::value) {
-      // Exact: bounds of F and |grad F| over the brick's box.
-      for(std::size_t b = 0; b < total; ++b) {
+      // Exact: bounds of F and |grad F| over the brick's box (in parallel: the bricks are
+      // independent).
+      auto cull_brick = [&](std::size_t b) {
         std::array<int, 3> i0, i1;
         brick_range(b, i0, i1);
         Vector lo, hi;
@@ -246,7 +248,15 @@ make_implicit_band(const Oracle& oracle, int N,
         const FT gap = iso < fmin ? fmin - iso : (iso > fmax ? iso - fmax : FT(0));
         const FT bound = width * gmax;
         candidate[b] = (gap > bound && finite(gap) && finite(bound)) ? 0 : 1;
-      }
+      };
+#ifdef CGAL_LINKED_WITH_TBB
+      if(options.parallel)
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, total), [&](const tbb::blocked_range<std::size_t>& r) {
+          for(std::size_t b = r.begin(); b != r.end(); ++b) cull_brick(b);
+        });
+      else
+#endif
+        for(std::size_t b = 0; b < total; ++b) cull_brick(b);
     } else {
       const FT rb = FT(std::sqrt(3.0) * 0.5 * (B - 1)) * dx;
       for(std::size_t b = 0; b < total; ++b) {
