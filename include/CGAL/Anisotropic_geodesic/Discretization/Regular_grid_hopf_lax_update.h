@@ -51,10 +51,12 @@ struct Is_constant_tensor_field<F, std::enable_if_t<F::is_constant>> : std::true
 At construction the tensor field is evaluated at every node, checked (finite, symmetric
 positive definite; `Invalid_input` names the node and the tensor otherwise) and inverted; the
 dual tensor `N = M^-1` is stored packed per node (once for a constant field, for which the
-inverse Gram matrices of all simplices are also precomputed), in one record with a lower bound
-of its costs and the stencil vertices of its non-causal simplices. On a grid whose blocks are at
-most three quarters full (a narrow band) the records are stored per node and found through a
-table of 4 bytes per slot: 64 bytes per band node in 3D instead of 64 per slot. With `CGAL::Parallel_tag` the
+inverse Gram matrices of all simplices are also precomputed), in one record with the factors of
+the lower bounds of its costs (in single precision, rounded down: they only decide what is
+skipped); the stencil vertices of its non-causal simplices are kept beside it, in 4 bytes. On a
+grid whose blocks are at most three quarters full (a narrow band) the records are stored per node
+and found through a table of 4 bytes per slot: 68 bytes per band node in 3D instead of 68 per
+slot. With `CGAL::Parallel_tag` the
 nodes are prepared by TBB threads, block by block; the result, and the node named by an error,
 are the same as with `CGAL::Sequential_tag`.
 
