@@ -231,11 +231,22 @@ make_implicit_band(const Oracle& oracle, int N,
     }
   };
   auto finite = [](const FT& v) { return std::isfinite(CGAL::to_double(v)); };
+  // f(i) for i < n, on TBB threads with `options.parallel` (the bricks are independent).
+  auto for_each_brick = [&](std::size_t n, const auto& f) {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(options.parallel) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
+        for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+      });
+      return;
+    }
+#endif
+    for(std::size_t i = 0; i < n; ++i) f(i);
+  };
   if(cull) {
     if constexpr(internal::Has_bounds_on_box<Oracle>::value) {
-      // Exact: bounds of F and |grad F| over the brick's box (in parallel: the bricks are
-      // independent).
-      auto cull_brick = [&](std::size_t b) {
+      // Exact: bounds of F and |grad F| over the brick's box.
+      for_each_brick(total, [&](std::size_t b) {
         std::array<int, 3> i0, i1;
         brick_range(b, i0, i1);
         Vector lo, hi;
@@ -248,15 +259,7 @@ make_implicit_band(const Oracle& oracle, int N,
         const FT gap = iso < fmin ? fmin - iso : (iso > fmax ? iso - fmax : FT(0));
         const FT bound = width * gmax;
         candidate[b] = (gap > bound && finite(gap) && finite(bound)) ? 0 : 1;
-      };
-#ifdef CGAL_LINKED_WITH_TBB
-      if(options.parallel)
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, total), [&](const tbb::blocked_range<std::size_t>& r) {
-          for(std::size_t b = r.begin(); b != r.end(); ++b) cull_brick(b);
-        });
-      else
-#endif
-        for(std::size_t b = 0; b < total; ++b) cull_brick(b);
+      });
     } else {
       const FT rb = FT(std::sqrt(3.0) * 0.5 * (B - 1)) * dx;
       for(std::size_t b = 0; b < total; ++b) {
@@ -316,8 +319,8 @@ make_implicit_band(const Oracle& oracle, int N,
   for(std::size_t b = 0; b < total; ++b)
     candidates += candidate[b];
 
-  // The band rule at every node of the candidate bricks, brick by brick (in parallel: the bricks
-  // are independent), one bit per node; the grid then only looks the bits up.
+  // The band rule at every node of the candidate bricks, brick by brick, one bit per node; the
+  // grid then only looks the bits up.
   static_assert(Grid::block_side == 8, "make_implicit_band: 8 x 8 x 8 bricks expected");
   std::vector<std::size_t> listed;
   std::vector<std::int32_t> position(total, -1);
@@ -346,14 +349,7 @@ make_implicit_band(const Oracle& oracle, int N,
           }
         }
   };
-#ifdef CGAL_LINKED_WITH_TBB
-  if(options.parallel)
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, listed.size()), [&](const tbb::blocked_range<std::size_t>& r) {
-      for(std::size_t i = r.begin(); i != r.end(); ++i) evaluate_brick(i);
-    });
-  else
-#endif
-    for(std::size_t i = 0; i < listed.size(); ++i) evaluate_brick(i);
+  for_each_brick(listed.size(), evaluate_brick);
   for(std::size_t b : listed) {
     std::array<int, 3> i0, i1;
     brick_range(b, i0, i1);

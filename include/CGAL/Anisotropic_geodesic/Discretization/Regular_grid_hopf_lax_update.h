@@ -467,8 +467,7 @@ public:
   bool may_depend_downwind(Node_index m, int j) const
   {
     if(all_noncausal_) return true;
-    const std::uint32_t mask =
-        constant_ ? const_mask_ : mask_[record_of_.empty() ? std::size_t(m) : std::size_t(record_of_[m])];
+    const std::uint32_t mask = constant_ ? const_mask_ : mask_[record(m)];
     return (mask >> j) & 1u;
   }
 
@@ -537,11 +536,10 @@ private:
     }
   }
 
-  const Node_data& data(Node_index n) const
-  {
-    if(constant_) return const_data_;
-    return record_of_.empty() ? data_[n] : data_[record_of_[n]];
-  }
+  // The index of n's entries in data_ and mask_ (not for a constant field).
+  std::size_t record(Node_index n) const { return record_of_.empty() ? std::size_t(n) : std::size_t(record_of_[n]); }
+
+  const Node_data& data(Node_index n) const { return constant_ ? const_data_ : data_[record(n)]; }
 
   // The Gram entries y_i^T N y_j of one node, each computed on first use.
   struct Gram
