@@ -684,6 +684,79 @@ TEST(HopfLaxUpdate, MatchesBruteForceHopfLax3d)
   check_against_brute_force<3>(AG::box_stencil<3>(), 24, 5);
 }
 
+// `may_depend_downwind(n, j)` must hold whenever vertex j of n lies in a simplex that is not
+// causal for N(n) (an off-diagonal entry of the inverse Gram matrix is positive), computed here
+// by brute force from the dual tensor. The field is strongly anisotropic (ratio 1e4, a tilted slow
+// direction: in 3D every vertex is non-causal, as with the implicit metric) on one side of a plane
+// and isotropic on the other, where most vertices are causal: the update may give a block all the
+// vertices once a run of its nodes has them all (the 3D case here), never fewer than the exact set.
+template <int D>
+void check_downwind_masks(const AG::Grid_stencil<D>& s, int n)
+{
+  SCOPED_TRACE("stencil " + s.name);
+  typedef AG::Regular_grid<Traits, D> G;
+  typedef Eigen::Matrix<double, D, D> Mat;
+  typedef Eigen::Matrix<double, D, 1> V;
+  typename G::Grid_index sizes;
+  std::array<double, D> h;
+  for(int a = 0; a < D; ++a) { sizes[a] = n; h[a] = 1.0 / (n - 1); }
+  const G g(sizes, h, V::Zero());
+  V slow;  // (a generic direction: no Gram entry vanishes by symmetry)
+  for(int a = 0; a < D; ++a) slow[a] = std::array<double, 3>{0.31, 0.67, 1.0}[std::size_t(a)];
+  slow.normalize();
+  const auto field = AG::make_tensor_field<Traits, D>([slow](const V& x) {
+    if(x.sum() > 0.55 * D) return Mat(Mat::Identity());
+    return Mat(Mat::Identity() - (1 - 1e-4) * slow * slow.transpose());
+  });
+  const AG::Hopf_lax_update<G, decltype(field)> up(g, field, s);
+  auto y = [&](int i) {
+    V r;
+    for(int a = 0; a < D; ++a) r[a] = s.vertices[i][a] * h[a];
+    return r;
+  };
+  std::size_t noncausal = 0, causal = 0;
+  for(std::size_t k = 0; k < g.number_of_slots(); ++k) {
+    const typename G::Node_index m(k);
+    if(!g.is_node(m)) continue;
+    const Mat N = up.dual_tensor(m);
+    std::vector<bool> exact(s.vertices.size(), false);
+    auto test_simplex = [&](const int* ids, int size) {
+      Eigen::MatrixXd gram(size, size);
+      for(int i = 0; i < size; ++i)
+        for(int j = 0; j < size; ++j) gram(i, j) = y(ids[i]).dot(N * y(ids[j]));
+      const Eigen::MatrixXd q = gram.inverse();
+      // (Entries that vanish exactly, by symmetry, come out as +-1e-12 relative: a margin of
+      // 1e-8 leaves those to either answer.)
+      bool obtuse = false;
+      for(int i = 0; i < size; ++i)
+        for(int j = 0; j < size; ++j) obtuse = obtuse || (i != j && q(i, j) > 1e-8 * q.cwiseAbs().maxCoeff());
+      if(obtuse)
+        for(int i = 0; i < size; ++i) exact[std::size_t(ids[i])] = true;
+    };
+    for(const auto& p : s.pairs) test_simplex(p.data(), 2);
+    if constexpr(D == 3)
+      for(const auto& t : s.triples) test_simplex(t.data(), 3);
+    for(std::size_t j = 0; j < exact.size(); ++j) {
+      if(!exact[j]) {
+        ++causal;
+        continue;
+      }
+      ++noncausal;
+      EXPECT_TRUE(up.may_depend_downwind(m, int(j))) << g.describe(m) << ", vertex " << j;
+    }
+  }
+  // Both kinds occur, so the check is not empty.
+  EXPECT_GT(noncausal, 0u);
+  EXPECT_GT(causal, 0u);
+}
+
+TEST(HopfLaxUpdate, DownwindMasksCoverNonCausalSimplices)
+{
+  check_downwind_masks<2>(AG::wide_stencil_2(), 40);
+  check_downwind_masks<2>(AG::box_stencil<2>(), 40);
+  check_downwind_masks<3>(AG::box_stencil<3>(), 20);
+}
+
 TEST(HopfLaxUpdate, DualTensorAndDistance)
 {
   const Mat2 m = rotated_2(30, 1, 0.1);

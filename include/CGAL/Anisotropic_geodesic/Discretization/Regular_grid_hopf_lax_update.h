@@ -53,7 +53,10 @@ positive definite; `Invalid_input` names the node and the tensor otherwise) and 
 dual tensor `N = M^-1` is stored packed per node (once for a constant field, for which the
 inverse Gram matrices of all simplices are also precomputed), in one record with the factors of
 the lower bounds of its costs (in single precision, rounded down: they only decide what is
-skipped); the stencil vertices of its non-causal simplices are kept beside it, in 4 bytes. On a
+skipped); the stencil vertices of its non-causal simplices are kept beside it, in 4 bytes (in a
+block where a run of nodes has every vertex non-causal, as with the implicit metric, the others
+are given every vertex without the test: it costs 40% of the preparation in 3D, and more vertices
+only mean more revisits, never another value). On a
 grid whose blocks are at most three quarters full (a narrow band) the records are stored per node
 and found through a table of 4 bytes per slot: 68 bytes per band node in 3D instead of 68 per
 slot. With `CGAL::Parallel_tag` the
@@ -283,6 +286,7 @@ public:
         const Node_index last = Node_index(first + Discretization::block_size);
         std::uint32_t record = first_record[b];
         double step = 0;
+        int full_run = 0;  // consecutive nodes of this block with every vertex non-causal
         for(Node_index n = first; n != last; ++n) {
           const bool node = g.is_node(n);
           if(compact) record_of_[n] = node ? record : std::uint32_t(-1);
@@ -301,7 +305,14 @@ public:
               internal::checked_spd_inverse<FT, D>(M, [&] { return g.describe(n); }, &lmax, &lmin));
           set_bounds(nd, lmax);
           step = (std::max)(step, longest / std::sqrt(lmin));
-          mask_[r] = noncausal_vertices(nd.n);
+          // After `assumed_full_run` such nodes the rest of the block is taken to be alike without
+          // the test (a superset of the non-causal vertices only adds revisits: see `mask_`).
+          if(full_run >= assumed_full_run) {
+            mask_[r] = all_vertices_;
+          } else {
+            mask_[r] = noncausal_vertices(nd.n);
+            full_run = mask_[r] == all_vertices_ ? full_run + 1 : 0;
+          }
         }
         block_step[b] = step;
       });
@@ -902,7 +913,14 @@ private:
   std::uint32_t const_mask_ = 0;
   bool all_noncausal_ = false;  // every vertex of every node non-causal (the masks are not read)
   std::vector<Node_data> data_;          // per slot, or per node with record_of_
-  std::vector<std::uint32_t> mask_;      // the non-causal vertices, indexed as data_
+  // Per node, a superset of the stencil vertices that lie in a non-causal simplex, indexed as
+  // data_: `may_depend_downwind()` is a necessary condition, so extra bits only add revisits, never
+  // change a value. The exact set costs about 40% of the preparation in 3D (24 cofactor tests),
+  // and with the implicit metric it is every vertex at every node (its normal direction is slow):
+  // once `assumed_full_run` consecutive nodes of a block have all their vertices non-causal, the
+  // block's other nodes are given all of them without the test.
+  std::vector<std::uint32_t> mask_;
+  static constexpr int assumed_full_run = 16;
   std::vector<std::uint32_t> record_of_;  // slot -> record of a sparse grid (empty if dense)
   double max_step_ = 0;
   std::vector<FT> pair_euclid_, triple_euclid_, pair_lb_;
