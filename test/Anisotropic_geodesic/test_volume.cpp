@@ -439,6 +439,55 @@ TEST(Volume_oracle_options, approximating_and_smoothed_splines_shift_the_iso_lev
   }
 }
 
+// The Gaussian pre-smoothing is the separable convolution with the sampled Gaussian of standard
+// deviation sigma / h_a along axis a (truncated at 4 of them, renormalised), mirror boundary: with
+// the approximating spline the coefficients are the smoothed samples, compared with a direct triple
+// sum here. Sizes that are not multiples of the filters' batches of 8 lines, anisotropic spacing and
+// a kernel longer than the shortest axis (mirror folding more than once). The two differ only in
+// the order of the additions: 1e-14 on data in [-1, 1].
+TEST(Volume_oracle_options, gaussian_smoothing_is_the_sampled_separable_convolution)
+{
+  Lcg rng(17);
+  const std::array<std::size_t, 3> dims{{11, 9, 3}};
+  const Eigen::Vector3d spacing(0.5, 0.4, 0.3);
+  AG::Volume_image<double, double> img(dims, spacing, Eigen::Vector3d(0.1, -0.2, 0.3));
+  for(double& v : img.values()) v = rng();
+  AG::Bspline_volume_options opt;
+  opt.interpolating = false;
+  opt.smoothing_sigma = 0.6;
+  const AG::Bspline_volume_oracle<Traits_sc> o(img, 0.0, opt);
+  std::array<std::vector<double>, 3> kernel;
+  for(int a = 0; a < 3; ++a) {
+    const double s = opt.smoothing_sigma / spacing[a];
+    const int r = int(std::ceil(4 * s));
+    double sum = 0;
+    for(int i = -r; i <= r; ++i) sum += std::exp(-0.5 * i * i / (s * s));
+    for(int i = -r; i <= r; ++i) kernel[std::size_t(a)].push_back(std::exp(-0.5 * i * i / (s * s)) / sum);
+  }
+  auto mirror = [](long m, long n) {
+    if(n == 1) return 0L;
+    const long period = 2 * (n - 1);
+    m = ((m % period) + period) % period;
+    return m < n ? m : period - m;
+  };
+  EXPECT_GT(kernel[2].size(), 2 * dims[2]);  // folds more than once along z
+  double worst = 0;
+  for(long k = 0; k < long(dims[2]); ++k)
+    for(long j = 0; j < long(dims[1]); ++j)
+      for(long i = 0; i < long(dims[0]); ++i) {
+        const long rx = long(kernel[0].size() / 2), ry = long(kernel[1].size() / 2), rz = long(kernel[2].size() / 2);
+        double sum = 0;
+        for(long c = -rz; c <= rz; ++c)
+          for(long b = -ry; b <= ry; ++b)
+            for(long a = -rx; a <= rx; ++a)
+              sum += kernel[0][std::size_t(a + rx)] * kernel[1][std::size_t(b + ry)] * kernel[2][std::size_t(c + rz)] *
+                     img(std::size_t(mirror(i + a, long(dims[0]))), std::size_t(mirror(j + b, long(dims[1]))),
+                         std::size_t(mirror(k + c, long(dims[2]))));
+        worst = std::max(worst, std::abs(o.coefficient(std::size_t(i), std::size_t(j), std::size_t(k)) - sum));
+      }
+  EXPECT_LT(worst, 1e-14);
+}
+
 // Smoothing is what makes noisy scans usable: 2% noise on the sphere image spoils curvature
 // (amplified by 1/h^2), a Gaussian of 2 voxels brings the error down by more than 3x (observed
 // 5 to 10x). The radius of the smoothed sphere is corrected by the sigma^2/R shift above.

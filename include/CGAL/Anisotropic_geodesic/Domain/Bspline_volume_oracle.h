@@ -374,13 +374,16 @@ private:
         const double h = CGAL::to_double(image.spacing()[a]);
         const std::vector<double> kernel = internal::gaussian_kernel(options_.smoothing_sigma / h);
         if(kernel.size() > 1)
-          internal::for_each_line(c, dims, cs, a, [&kernel](double* q, std::size_t n, std::size_t st, double* tmp) {
-            internal::convolve_line(q, n, st, kernel, tmp);
+          internal::for_each_line(c, dims, cs, a, dims[a] + kernel.size(), [&kernel](double* q, std::size_t n, double* tmp) {
+            internal::convolve_lines<internal::Batch_lines>(q, n, internal::Batch_lines, kernel, tmp);
           });
       }
     }
     if(options_.interpolating)
-      for(int a = 0; a < 3; ++a) internal::for_each_line(c, dims, cs, a, &internal::bspline_prefilter_line);
+      for(int a = 0; a < 3; ++a)
+        internal::for_each_line(c, dims, cs, a, dims[a], [](double* q, std::size_t n, double* tmp) {
+          internal::bspline_prefilter_lines<internal::Batch_lines>(q, n, internal::Batch_lines, tmp);
+        });
 
     // Every padded row is its mirrored interior row, with the two ends mirrored along x (the
     // interior rows of a double array are already in place).

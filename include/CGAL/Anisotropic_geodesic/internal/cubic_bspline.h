@@ -16,6 +16,10 @@
 
 #include <CGAL/assertions.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -62,39 +66,56 @@ inline std::ptrdiff_t mirror_index(std::ptrdiff_t m, std::ptrdiff_t n)
   return m < n ? m : period - m;
 }
 
-// In-place interpolating cubic B-spline prefilter of one line c[0], c[stride], ..., c[(n-1)*stride]
-// (recursive causal + anticausal filter with pole z = sqrt(3) - 2, gain 6, mirror boundary; the
-// initial causal value is the exact mirror sum when the line is shorter than the horizon at which
-// |z|^k drops under 1e-17, else the sum truncated there). Afterwards the spline sum_k c_k beta3(x-k)
-// equals the input at every integer x. tmp: scratch of at least n doubles.
-inline void bspline_prefilter_line(double* c, std::size_t n, std::size_t stride, double* tmp)
+// In-place interpolating cubic B-spline prefilter of L interleaved lines: sample k of line l is
+// c[k * stride + l], k < n (recursive causal + anticausal filter with pole z = sqrt(3) - 2, gain 6,
+// mirror boundary; the initial causal value is the exact mirror sum when the line is shorter than
+// the horizon at which |z|^k drops under 1e-17, else the sum truncated there). Afterwards the spline
+// sum_k c_k beta3(x-k) equals the input at every integer x. tmp: scratch of at least n * L doubles.
+// Each line gets the same operations, in the same order, whatever L: with L = 8 the recursions of
+// the lines overlap (each alone is a chain of dependent multiply-adds) and vectorise.
+template <int L>
+inline void bspline_prefilter_lines(double* c, std::size_t n, std::size_t stride, double* tmp)
 {
   if(n < 2) return;
   const double z = std::sqrt(3.0) - 2.0;
   const double gain = (1.0 - z) * (1.0 - 1.0 / z); // = 6
-  for(std::size_t k = 0; k < n; ++k) tmp[k] = c[k * stride] * gain;
+  for(std::size_t k = 0; k < n; ++k)
+    for(int l = 0; l < L; ++l) tmp[k * L + l] = c[k * stride + l] * gain;
   const std::ptrdiff_t nn = std::ptrdiff_t(n);
   const std::ptrdiff_t period = 2 * (nn - 1);
   static const std::ptrdiff_t horizon = std::ptrdiff_t(std::ceil(std::log(1e-17) / std::log(std::abs(z))));
-  double c0 = 0, zk = 1;
+  double c0[L] = {}, zk = 1;
   if(period <= horizon) {
     // Exact: c+(0) = sum_{k<period} z^k s_ext(k) / (1 - z^period) for the periodic mirror extension.
-    for(std::ptrdiff_t k = 0; k < period; ++k, zk *= z) c0 += zk * tmp[mirror_index(k, nn)];
-    c0 /= (1.0 - zk);
+    for(std::ptrdiff_t k = 0; k < period; ++k, zk *= z) {
+      const double* t = tmp + std::size_t(mirror_index(k, nn)) * L;
+      for(int l = 0; l < L; ++l) c0[l] += zk * t[l];
+    }
+    for(int l = 0; l < L; ++l) c0[l] /= (1.0 - zk);
   } else {
     // |z|^horizon < 1e-17: the rest of the mirror sum is below rounding. (Here horizon < period,
     // and the indices below n need no folding.)
-    const std::ptrdiff_t direct = (std::min)(horizon, nn);
-    std::ptrdiff_t k = 0;
-    for(; k < direct; ++k, zk *= z) c0 += zk * tmp[k];
-    for(; k < horizon; ++k, zk *= z) c0 += zk * tmp[mirror_index(k, nn)];
+    for(std::ptrdiff_t k = 0; k < horizon; ++k, zk *= z) {
+      const double* t = tmp + std::size_t(k < nn ? k : mirror_index(k, nn)) * L;
+      for(int l = 0; l < L; ++l) c0[l] += zk * t[l];
+    }
   }
-  tmp[0] = c0;
-  for(std::size_t k = 1; k < n; ++k) tmp[k] += z * tmp[k - 1];
+  for(int l = 0; l < L; ++l) tmp[l] = c0[l];
+  for(std::size_t k = 1; k < n; ++k)
+    for(int l = 0; l < L; ++l) tmp[k * L + l] += z * tmp[(k - 1) * L + l];
   // Anticausal initialisation for the mirror boundary.
-  tmp[n - 1] = (z / (z * z - 1.0)) * (tmp[n - 1] + z * tmp[n - 2]);
-  for(std::size_t k = n - 1; k-- > 0;) tmp[k] = z * (tmp[k + 1] - tmp[k]);
-  for(std::size_t k = 0; k < n; ++k) c[k * stride] = tmp[k];
+  for(int l = 0; l < L; ++l)
+    tmp[(n - 1) * L + l] = (z / (z * z - 1.0)) * (tmp[(n - 1) * L + l] + z * tmp[(n - 2) * L + l]);
+  for(std::size_t k = n - 1; k-- > 0;)
+    for(int l = 0; l < L; ++l) tmp[k * L + l] = z * (tmp[(k + 1) * L + l] - tmp[k * L + l]);
+  for(std::size_t k = 0; k < n; ++k)
+    for(int l = 0; l < L; ++l) c[k * stride + l] = tmp[k * L + l];
+}
+
+// The prefilter of one line c[0], c[stride], ..., c[(n-1)*stride]; tmp: n doubles.
+inline void bspline_prefilter_line(double* c, std::size_t n, std::size_t stride, double* tmp)
+{
+  bspline_prefilter_lines<1>(c, n, stride, tmp);
 }
 
 // Normalised sampled Gaussian of standard deviation sigma (in samples), truncated at 4 sigma
@@ -111,55 +132,84 @@ inline std::vector<double> gaussian_kernel(double sigma)
   return k;
 }
 
-// Convolves one strided line with `kernel` (odd size), mirror boundary. tmp: >= n doubles.
-// The line is first extended by mirror symmetry (no index folding in the inner loop); the sums
-// are the same, term by term, as with folded indices.
-inline void convolve_line(double* c, std::size_t n, std::size_t stride, const std::vector<double>& kernel,
-                          double* tmp)
+// Convolves L interleaved lines (sample k of line l at c[k * stride + l], k < n) with `kernel` (odd
+// size), mirror boundary. tmp: scratch of at least (n + kernel.size()) * L doubles.
+// The lines are first extended by mirror symmetry (no index folding in the inner loop); the sums
+// are the same, term by term and in the same order, as with folded indices, and the same for every
+// L. The L sums of one sample stay in registers over the taps (vectorised across the lines).
+template <int L>
+inline void convolve_lines(double* c, std::size_t n, std::size_t stride, const std::vector<double>& kernel,
+                           double* tmp)
 {
   const std::ptrdiff_t r = std::ptrdiff_t(kernel.size() / 2), nn = std::ptrdiff_t(n);
-  std::vector<double> ext(std::size_t(nn + 2 * r));
-  for(std::ptrdiff_t j = 0; j < nn + 2 * r; ++j) ext[std::size_t(j)] = c[mirror_index(j - r, nn) * std::ptrdiff_t(stride)];
-  // Tap by tap over the whole line: each sum takes its terms in the same order as a sum per output
-  // (the same values), and the loop over outputs vectorises.
-  const double* e = ext.data();
-  for(std::ptrdiff_t i = 0; i < nn; ++i) tmp[i] = 0;
-  for(std::ptrdiff_t m = 0; m <= 2 * r; ++m) {
-    const double km = kernel[std::size_t(m)];
-    for(std::ptrdiff_t i = 0; i < nn; ++i) tmp[i] += km * e[i + m];
+  double* e = tmp;  // the extended lines
+  for(std::ptrdiff_t j = 0; j < nn + 2 * r; ++j) {
+    const double* src = c + std::size_t(mirror_index(j - r, nn)) * stride;
+    for(int l = 0; l < L; ++l) e[std::size_t(j) * L + l] = src[l];
   }
-  for(std::size_t i = 0; i < n; ++i) c[i * stride] = tmp[i];
+  const double* km = kernel.data();
+  const std::size_t taps = kernel.size();
+#if defined(__SSE2__)
+  if constexpr(L == 8) {
+    for(std::size_t k = 0; k < n; ++k) {
+      __m128d a0 = _mm_setzero_pd(), a1 = a0, a2 = a0, a3 = a0;
+      const double* ek = e + k * L;
+      for(std::size_t m = 0; m < taps; ++m) {
+        const __m128d w = _mm_set1_pd(km[m]);
+        const double* em = ek + m * L;
+        a0 = _mm_add_pd(a0, _mm_mul_pd(w, _mm_loadu_pd(em)));
+        a1 = _mm_add_pd(a1, _mm_mul_pd(w, _mm_loadu_pd(em + 2)));
+        a2 = _mm_add_pd(a2, _mm_mul_pd(w, _mm_loadu_pd(em + 4)));
+        a3 = _mm_add_pd(a3, _mm_mul_pd(w, _mm_loadu_pd(em + 6)));
+      }
+      double* ck = c + k * stride;
+      _mm_storeu_pd(ck, a0);
+      _mm_storeu_pd(ck + 2, a1);
+      _mm_storeu_pd(ck + 4, a2);
+      _mm_storeu_pd(ck + 6, a3);
+    }
+    return;
+  }
+#endif
+  for(std::size_t k = 0; k < n; ++k) {
+    double acc[L] = {};
+    const double* ek = e + k * L;
+    for(std::size_t m = 0; m < taps; ++m)
+      for(int l = 0; l < L; ++l) acc[l] += km[m] * ek[m * L + l];
+    for(int l = 0; l < L; ++l) c[k * stride + l] = acc[l];
+  }
 }
 
-// Applies `line_op(ptr, n, stride, tmp)` to every line along `axis` of the nx*ny*nz array at `a`
-// with strides {1, stride_y, stride_z} (x fastest; strides larger than the sizes for an array
-// embedded in a padded one). Lines along y and z are strided: they are copied in batches of
-// adjacent lines (one cache line of each) to a contiguous buffer, processed there and copied
-// back, which changes no value. With TBB the slices are processed in parallel (the lines are
-// independent: same result).
-template <class LineOp>
-void for_each_line(double* a, const std::size_t dims[3], const std::size_t stride[3], int axis, LineOp line_op)
+// Applies `lines_op(buf, n, tmp)` to every line along `axis` of the nx*ny*nz array at `a` with
+// strides {1, stride_y, stride_z} (x fastest; strides larger than the sizes for an array embedded in
+// a padded one), in batches of `Batch_lines` lines copied to `buf` interleaved (sample k of line l at
+// buf[k * Batch_lines + l]; a short batch is padded with zero lines), processed there and copied
+// back, which changes no value. `tmp` holds `scratch_per_line * Batch_lines` doubles. Along y and z
+// a batch is 8 adjacent lines (one cache line of each sample); along x, 8 lines of consecutive y.
+// With TBB the slices are processed in parallel (the lines are independent: same result).
+constexpr int Batch_lines = 8;
+
+template <class LinesOp>
+void for_each_line(double* a, const std::size_t dims[3], const std::size_t stride[3], int axis,
+                   std::size_t scratch_per_line, LinesOp lines_op)
 {
   CGAL_precondition(stride[0] == 1 && stride[1] >= dims[0] && stride[2] >= dims[1] * stride[1]);
   const int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2;
-  const std::size_t n = dims[axis], batch = 8;
+  const std::size_t n = dims[axis], B = Batch_lines;
   auto slices = [&](std::size_t q0, std::size_t q1) {
-    std::vector<double> tmp(n), buf(axis == 0 ? 0 : batch * n);
-    for(std::size_t q = q0; q < q1; ++q) {
-      if(axis == 0) {
-        for(std::size_t p = 0; p < dims[u]; ++p) line_op(a + p * stride[u] + q * stride[v], n, 1, tmp.data());
-        continue;
-      }
-      for(std::size_t p0 = 0; p0 < dims[u]; p0 += batch) {
-        const std::size_t nb = (std::min)(batch, dims[u] - p0);
+    std::vector<double> tmp(scratch_per_line * B), buf(n * B);
+    for(std::size_t q = q0; q < q1; ++q)
+      for(std::size_t p0 = 0; p0 < dims[u]; p0 += B) {
+        const std::size_t nb = (std::min)(B, dims[u] - p0);
+        // line l starts at base + l * lstep, its samples are sstep apart
         double* base = a + p0 * stride[u] + q * stride[v];
+        const std::size_t lstep = stride[u], sstep = stride[axis];
         for(std::size_t k = 0; k < n; ++k)
-          for(std::size_t l = 0; l < nb; ++l) buf[l * n + k] = base[l + k * stride[axis]];
-        for(std::size_t l = 0; l < nb; ++l) line_op(buf.data() + l * n, n, 1, tmp.data());
+          for(std::size_t l = 0; l < B; ++l) buf[k * B + l] = l < nb ? base[l * lstep + k * sstep] : 0.0;
+        lines_op(buf.data(), n, tmp.data());
         for(std::size_t k = 0; k < n; ++k)
-          for(std::size_t l = 0; l < nb; ++l) base[l + k * stride[axis]] = buf[l * n + k];
+          for(std::size_t l = 0; l < nb; ++l) base[l * lstep + k * sstep] = buf[k * B + l];
       }
-    }
   };
 #ifdef CGAL_LINKED_WITH_TBB
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, dims[v]),
