@@ -415,6 +415,26 @@ TEST(ImplicitPredicates, Epeck)
 
 // ------------------------------------------------------------------ band and projection
 
+// The memory requirement: a 512^3 bounding grid (134 million slots) holds a thin band
+// in memory proportional to the band. The sphere's shell of half-width 8 cells: its node count is
+// the shell volume / dx^3 (boundary term ~ (R/dx)^1.5 ~ 1e4 against 8e6 nodes: 0.5%), the bricks
+// that hold them store at most twice as many slots (the shell is 16 cells thick, bricks 8: about
+// 1.7 observed), and a slot costs one byte of presence plus the brick tables.
+TEST(ImplicitBand, Band512CubedIsProportionalToTheShell)
+{
+  typedef AG::Anisotropic_geodesic_traits<CGAL::Simple_cartesian<double>> Traits;
+  const AG::Implicit_sphere<Traits> s(Eigen::Vector3d(0, 0, 0), 1.0, AG::Implicit_function_form::Signed_distance);
+  AG::Implicit_band_statistics st;
+  const auto band = AG::make_implicit_band(s, 512, AG::Implicit_band_options<double>(), &st);
+  const double dx = band.spacing()[0], w = 8 * dx, ro = 1 + w, ri = 1 - w;
+  const double expected = 4.0 / 3.0 * pi * (ro * ro * ro - ri * ri * ri) / (dx * dx * dx);
+  std::cout << "[ figures  ] 512^3 band: " << band.number_of_nodes() << " nodes (shell volume / dx^3 = " << expected
+            << "), " << band.number_of_slots() << " slots, built in " << st.seconds << " s\n";
+  EXPECT_EQ(st.bounding_nodes, std::size_t(512) * 512 * 512);
+  EXPECT_NEAR(double(band.number_of_nodes()), expected, 0.005 * expected);
+  EXPECT_LE(band.number_of_slots(), 2 * band.number_of_nodes());
+}
+
 // Node count of the band |F| / |grad F| <= w around a sphere against the volume of the shell
 // divided by dx^3. For the signed distance the shell is R +- w; for F = R^2 - r^2 it is
 // sqrt(R^2 + w^2) +- w. Lattice points in a shell of radii ~R/dx = 100 cells: the count differs

@@ -356,14 +356,29 @@ make_implicit_band(const Oracle& oracle, int N,
     evaluations += std::size_t(i1[0] - i0[0] + 1) * std::size_t(i1[1] - i0[1] + 1) * std::size_t(i1[2] - i0[2] + 1);
   }
 
-  auto keep = [&](const Grid_index& idx) -> bool {
-    const std::size_t b = std::size_t(idx[0] / B) +
-                          std::size_t(nb[0]) * (std::size_t(idx[1] / B) + std::size_t(nb[1]) * std::size_t(idx[2] / B));
-    if(position[b] < 0)
-      return false;
-    const int l = (idx[0] % B) | ((idx[1] % B) << 3) | ((idx[2] % B) << 6);
-    return (bits[std::size_t(position[b])][std::size_t(l >> 6)] >> (l & 63)) & 1u;
+  // The node predicate of the grid, which also skips the bricks that are not candidates (most of
+  // a large bounding grid) without a call per node.
+  struct Keep
+  {
+    const std::vector<std::int32_t>& position;
+    const std::vector<std::array<std::uint64_t, 8>>& bits;
+    std::array<int, 3> nb;
+    int B;
+    std::size_t brick(const Grid_index& idx) const
+    {
+      return std::size_t(idx[0] / B) + std::size_t(nb[0]) * (std::size_t(idx[1] / B) + std::size_t(nb[1]) * std::size_t(idx[2] / B));
+    }
+    bool may_keep_brick(const Grid_index& first) const { return position[brick(first)] >= 0; }
+    bool operator()(const Grid_index& idx) const
+    {
+      const std::int32_t p = position[brick(idx)];
+      if(p < 0)
+        return false;
+      const int l = (idx[0] % B) | ((idx[1] % B) << 3) | ((idx[2] % B) << 6);
+      return (bits[std::size_t(p)][std::size_t(l >> 6)] >> (l & 63)) & 1u;
+    }
   };
+  const Keep keep{position, bits, nb, B};
   const std::array<FT, 3> spacing = {dx, dx, dx};
   const std::array<bool, 3> periodic = {false, false, false};
   try {

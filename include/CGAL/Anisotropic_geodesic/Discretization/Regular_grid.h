@@ -20,6 +20,8 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -124,7 +126,10 @@ public:
   /*!
   Creates the grid restricted to the nodes `idx` for which `keep(idx)` is `true`.
   `keep` is called once per node of the bounding grid, brick by brick; bricks without a kept
-  node are not allocated.
+  node are not allocated. If `keep` also has a member `bool may_keep_brick(const Grid_index& first)
+  const` that returns `false` for the brick whose first node is `first` (indices multiples of
+  `block_side`), `keep` is not called for that brick's nodes, none of which is kept: a narrow band
+  in a large bounding grid then costs its candidate bricks only (`make_implicit_band()` does so).
 
   \tparam Keep a predicate `bool(const Grid_index&)`
   \throws Invalid_input as the full-grid constructor, and if no node is kept.
@@ -498,6 +503,13 @@ public:
 private:
   Regular_grid() = default;
 
+  // Whether a node predicate also answers for whole bricks (`may_keep_brick`).
+  template <class K, class = void>
+  struct Has_brick_filter : std::false_type {};
+  template <class K>
+  struct Has_brick_filter<K, std::void_t<decltype(std::declval<const K&>().may_keep_brick(std::declval<const Grid_index&>()))>>
+      : std::true_type {};
+
   Coordinates shortest_image(Coordinates d) const
   {
     for(int a = 0; a < D; ++a)
@@ -572,6 +584,8 @@ private:
         bidx[a] = int(r % std::size_t(nbricks_[a])) << block_bits;
         r /= std::size_t(nbricks_[a]);
       }
+      if constexpr(Has_brick_filter<Keep>::value)
+        if(!keep.may_keep_brick(static_cast<const Grid_index&>(bidx))) continue;
       std::size_t count = 0;
       for(std::size_t l = 0; l < block_size; ++l) {
         Grid_index idx;
