@@ -593,6 +593,55 @@ TEST(Volume_oracle_options, value_and_gradient_equals_derivatives)
   }
 }
 
+// The lattice evaluation of make_implicit_band gives, bit for bit, the values and gradients of
+// value_and_gradient() at its nodes: lattices of 1 to 8 nodes per axis with random steps, some
+// reaching one voxel outside the box (mirror continuation), and a rotated frame (evaluated node by
+// node). ASSERT_EQ: the same sums in the same order, not a tolerance.
+TEST(Volume_oracle_options, lattice_values_and_gradients_equal_value_and_gradient)
+{
+  const auto f = [](const Eigen::Vector3d& x) { return std::sin(3 * x[0]) + std::cos(2 * x[1]) * x[2] + 0.3 * x[0] * x[1]; };
+  const Eigen::Vector3d spacing(0.1, 0.12, 0.09), origin(-1.1, -0.9, -0.8);
+  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for(int variant = 0; variant < 2; ++variant) {
+    const auto img = AG::Volume_image<double, double>::sample(f, {{23, 19, 17}}, spacing, origin,
+                                                              variant == 0 ? Eigen::Matrix3d::Identity() : rotation);
+    AG::Bspline_volume_options opt;
+    opt.inside_is_above_iso = variant == 0;
+    opt.smoothing_sigma = 0.1;
+    const AG::Bspline_volume_oracle<Traits_sc> o(img, 0.5, opt);
+    const auto box = o.bounding_box();
+    Lcg rng(21 + variant);
+    int nodes = 0;
+    for(int trial = 0; trial < 60; ++trial) {
+      double c[3][8];
+      int n[3];
+      for(int a = 0; a < 3; ++a) {
+        n[a] = 1 + (trial + 3 * a) % 8;
+        const double step = spacing[a] * (0.3 + 0.6 * (rng() + 1));
+        const double span = box.second[a] - box.first[a] + 2 * spacing[a];
+        const double start = box.first[a] - spacing[a] + 0.5 * (rng() + 1) * (span - (n[a] - 1) * step);
+        for(int t = 0; t < n[a]; ++t) c[a][t] = start + t * step;
+      }
+      double fl[512];
+      Eigen::Vector3d gl[512];
+      o.values_and_gradients_on_lattice(c[0], n[0], c[1], n[1], c[2], n[2], fl, gl);
+      for(int k = 0; k < n[2]; ++k)
+        for(int j = 0; j < n[1]; ++j)
+          for(int i = 0; i < n[0]; ++i) {
+            const Eigen::Vector3d x(c[0][i], c[1][j], c[2][k]);
+            double fv;
+            Eigen::Vector3d gv;
+            o.value_and_gradient(x, fv, gv);
+            const int l = i + 8 * (j + 8 * k);
+            ASSERT_EQ(fl[l], fv) << "variant " << variant << " at " << x.transpose();
+            for(int a = 0; a < 3; ++a) ASSERT_EQ(gl[l][a], gv[a]) << "variant " << variant << " at " << x.transpose();
+            ++nodes;
+          }
+    }
+    EXPECT_GT(nodes, 2000);
+  }
+}
+
 // inside_is_above_iso = false (an image whose inside is dark): value and iso are negated, so
 // value - iso is positive inside and the curvature of a sphere is +1/R, as for the bright case.
 TEST(Volume_oracle_options, inside_below_iso_flips_the_sign)

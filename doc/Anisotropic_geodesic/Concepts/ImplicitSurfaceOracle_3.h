@@ -76,6 +76,18 @@ public:
   void value_and_gradient(const Vector& x, FT& f, Vector& gradient) const;
 
   /*!
+  Optional: the values and gradients at the nodes `(xs[i], ys[j], zs[k])` of a tensor-product
+  lattice, `i < nx <= 8`, `j < ny <= 8`, `k < nz <= 8`, written to `f[i + 8 (j + 8 k)]` and
+  `gradient[i + 8 (j + 8 k)]`, the same values as `value_and_gradient()` (or `derivatives()`) at
+  each node. A model that has it is called once per brick of \f$ 8^3 \f$ nodes by
+  `make_implicit_band()`, where the nodes can share work (for a spline, its coefficients).
+  `Bspline_volume_oracle` has it.
+  \pre the nodes lie in `bounding_box()`.
+  */
+  void values_and_gradients_on_lattice(const FT* xs, int nx, const FT* ys, int ny, const FT* zs, int nz, FT* f,
+                                       Vector* gradient) const;
+
+  /*!
   The iso-value `c`: the surface is \f$ f = c \f$ and \f$ f - c > 0 \f$ inside.
   */
   FT iso_value() const;

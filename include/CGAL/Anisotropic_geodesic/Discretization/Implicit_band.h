@@ -58,6 +58,16 @@ struct Has_value_and_gradient<Oracle, std::void_t<decltype(std::declval<const Or
                                           std::declval<typename Oracle::FT&>(), std::declval<typename Oracle::Vector&>()))>>
   : std::true_type {};
 
+// Whether the oracle evaluates tensor-product lattices of up to 8^3 nodes at once.
+template <class Oracle, class = void>
+struct Has_values_and_gradients_on_lattice : std::false_type {};
+template <class Oracle>
+struct Has_values_and_gradients_on_lattice<
+    Oracle, std::void_t<decltype(std::declval<const Oracle&>().values_and_gradients_on_lattice(
+                std::declval<const typename Oracle::FT*>(), 0, std::declval<const typename Oracle::FT*>(), 0,
+                std::declval<const typename Oracle::FT*>(), 0, std::declval<typename Oracle::FT*>(),
+                std::declval<typename Oracle::Vector*>()))>> : std::true_type {};
+
 template <class Oracle>
 void value_and_gradient(const Oracle& oracle, const typename Oracle::Vector& x, typename Oracle::FT& f,
                         typename Oracle::Vector& gradient)
@@ -335,19 +345,38 @@ make_implicit_band(const Oracle& oracle, int N,
     brick_range(listed[i], i0, i1);
     std::array<std::uint64_t, 8>& out = bits[i];
     out.fill(0);
-    for(int z = i0[2]; z <= i1[2]; ++z)
-      for(int y = i0[1]; y <= i1[1]; ++y)
-        for(int x = i0[0]; x <= i1[0]; ++x) {
-          const Vector p(origin[0] + FT(x) * dx, origin[1] + FT(y) * dx, origin[2] + FT(z) * dx);
-          FT f;
-          Vector g;
-          internal::value_and_gradient(oracle, p, f, g);
-          // |F| <= width |grad F|: no division, and false for NaN.
-          if(CGAL::abs(f - iso) <= width * sqrt(g.squaredNorm())) {
-            const int l = (x - i0[0]) | ((y - i0[1]) << 3) | ((z - i0[2]) << 6);
-            out[std::size_t(l >> 6)] |= std::uint64_t(1) << (l & 63);
+    // |F| <= width |grad F|: no division, and false for NaN.
+    auto rule = [&](int l, const FT& f, const Vector& g) {
+      if(CGAL::abs(f - iso) <= width * sqrt(g.squaredNorm())) out[std::size_t(l >> 6)] |= std::uint64_t(1) << (l & 63);
+    };
+    if constexpr(internal::Has_values_and_gradients_on_lattice<Oracle>::value) {
+      // The brick's nodes at once (the same values as node by node).
+      FT c[3][8];
+      int n[3];
+      for(int a = 0; a < 3; ++a) {
+        n[a] = i1[a] - i0[a] + 1;
+        for(int t = 0; t < n[a]; ++t) c[a][t] = origin[a] + FT(i0[a] + t) * dx;
+      }
+      FT f[512];
+      Vector g[512];
+      oracle.values_and_gradients_on_lattice(c[0], n[0], c[1], n[1], c[2], n[2], f, g);
+      for(int z = 0; z < n[2]; ++z)
+        for(int y = 0; y < n[1]; ++y)
+          for(int x = 0; x < n[0]; ++x) {
+            const int l = x | (y << 3) | (z << 6);
+            rule(l, f[l], g[l]);
           }
-        }
+    } else {
+      for(int z = i0[2]; z <= i1[2]; ++z)
+        for(int y = i0[1]; y <= i1[1]; ++y)
+          for(int x = i0[0]; x <= i1[0]; ++x) {
+            const Vector p(origin[0] + FT(x) * dx, origin[1] + FT(y) * dx, origin[2] + FT(z) * dx);
+            FT f;
+            Vector g;
+            internal::value_and_gradient(oracle, p, f, g);
+            rule((x - i0[0]) | ((y - i0[1]) << 3) | ((z - i0[2]) << 6), f, g);
+          }
+    }
   };
   for_each_brick(listed.size(), evaluate_brick);
   for(std::size_t b : listed) {

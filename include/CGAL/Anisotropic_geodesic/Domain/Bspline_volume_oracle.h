@@ -239,6 +239,105 @@ public:
     world_gradient(g, s, gradient);
   }
 
+  /*!
+  Values and world gradients at the nodes `(xs[i], ys[j], zs[k])` of a tensor-product lattice,
+  `i < nx <= 8`, `j < ny <= 8`, `k < nz <= 8`, written to `f[i + 8 (j + 8 k)]` and
+  `gradient[i + 8 (j + 8 k)]`: the same values, bit for bit, as `value_and_gradient()` at each
+  node. The nodes share most of their coefficients, and each sum over x, then y, then z is made
+  once for all the nodes that need it, in the same order as for one node: for a brick of
+  \f$ 8^3 \f$ nodes about 3.5 times fewer multiply-adds. `make_implicit_band()` evaluates its
+  candidate bricks so. (With a frame that is not axis-aligned the nodes are evaluated one by one.)
+  \pre the coordinates are finite, and the sizes between 1 and 8.
+  */
+  void values_and_gradients_on_lattice(const FT* xs, int nx, const FT* ys, int ny, const FT* zs, int nz, FT* f,
+                                       Vector* gradient) const
+  {
+    CGAL_precondition(nx >= 1 && nx <= 8 && ny >= 1 && ny <= 8 && nz >= 1 && nz <= 8);
+    const FT* coords[3] = {xs, ys, zs};
+    const int n[3] = {nx, ny, nz};
+    // Per axis and node: the folded voxel coordinate, its mirror sign, cell and weights.
+    double u[3][8], sg[3][8];
+    internal::Cubic_bspline_weights wt[3][8];
+    std::size_t cell[3][8], lo[3], len[3];
+    bool separable = axis_aligned_;
+    for(int a = 0; a < 3 && separable; ++a) {
+      lo[a] = std::numeric_limits<std::size_t>::max();
+      std::size_t hi = 0;
+      for(int t = 0; t < n[a]; ++t) {
+        u[a][t] = fold(a, (CGAL::to_double(coords[a][t]) - origin_[a]) * to_voxel_(a, a), sg[a][t]);
+        cell[a][t] = cell_start(a, u[a][t], wt[a][t]);
+        lo[a] = (std::min)(lo[a], cell[a][t]);
+        hi = (std::max)(hi, cell[a][t]);
+      }
+      len[a] = hi - lo[a] + 4;  // padded indices lo .. hi + 3
+      separable = len[a] <= 16;  // (a lattice folded across the mirror: one by one)
+    }
+    if(!separable) {
+      for(int k = 0; k < nz; ++k)
+        for(int j = 0; j < ny; ++j)
+          for(int i = 0; i < nx; ++i) {
+            const std::size_t o = std::size_t(i + 8 * (j + 8 * k));
+            value_and_gradient(Vector(xs[i], ys[j], zs[k]), f[o], gradient[o]);
+          }
+      return;
+    }
+    // Sums over x: per node column i and coefficient row (Y, Z).
+    double A[8][16][16], AX[8][16][16];
+    for(int i = 0; i < nx; ++i)
+      for(std::size_t Z = 0; Z < len[2]; ++Z)
+        for(std::size_t Y = 0; Y < len[1]; ++Y) {
+          const Coefficient* row = coef_->data() + cell[0][i] + stride_[1] * (lo[1] + Y) + stride_[2] * (lo[2] + Z);
+          double sa = 0, sx = 0;
+          for(int mx = 0; mx < 4; ++mx) {
+            const double cv = double(row[mx]);
+            sa += cv * wt[0][i].w[mx];
+            sx += cv * wt[0][i].d[mx];
+          }
+          A[i][Y][Z] = sa;
+          AX[i][Y][Z] = sx;
+        }
+    // Sums over y: per node (i, j) and coefficient plane Z.
+    double Bv[8][8][16], BX[8][8][16], BY[8][8][16];
+    for(int j = 0; j < ny; ++j) {
+      const std::size_t y0 = cell[1][j] - lo[1];
+      const internal::Cubic_bspline_weights& wy = wt[1][j];
+      for(int i = 0; i < nx; ++i)
+        for(std::size_t Z = 0; Z < len[2]; ++Z) {
+          double b = 0, bx = 0, by = 0;
+          for(int my = 0; my < 4; ++my) {
+            const double a = A[i][y0 + std::size_t(my)][Z], ax = AX[i][y0 + std::size_t(my)][Z];
+            b += a * wy.w[my];
+            bx += ax * wy.w[my];
+            by += a * wy.d[my];
+          }
+          Bv[i][j][Z] = b;
+          BX[i][j][Z] = bx;
+          BY[i][j][Z] = by;
+        }
+    }
+    // Sums over z, and the world values.
+    for(int k = 0; k < nz; ++k) {
+      const std::size_t z0 = cell[2][k] - lo[2];
+      const internal::Cubic_bspline_weights& wz = wt[2][k];
+      for(int j = 0; j < ny; ++j)
+        for(int i = 0; i < nx; ++i) {
+          double v = 0, g[3] = {0, 0, 0};
+          for(int mz = 0; mz < 4; ++mz) {
+            const std::size_t Z = z0 + std::size_t(mz);
+            const double w0 = wz.w[mz], w1 = wz.d[mz];
+            v += Bv[i][j][Z] * w0;
+            g[0] += BX[i][j][Z] * w0;
+            g[1] += BY[i][j][Z] * w0;
+            g[2] += Bv[i][j][Z] * w1;
+          }
+          const std::size_t o = std::size_t(i + 8 * (j + 8 * k));
+          const double s3[3] = {sg[0][i], sg[1][j], sg[2][k]};
+          f[o] = FT(sign_ * v);
+          world_gradient(g, s3, gradient[o]);
+        }
+    }
+  }
+
   /// The iso-value (negated if `inside_is_above_iso` is `false`): `value(x) - iso_value()` is positive inside.
   FT iso_value() const { return FT(iso_); }
 
@@ -415,37 +514,45 @@ private:
       v = d.cwiseProduct(to_voxel_.diagonal());
     else
       v = to_voxel_ * d;
-    for(int a = 0; a < 3; ++a) {
-      double w = v[a];
-      s[a] = 1.0;
-      const double last = double(n_[a] - 1);
-      if(!(w >= 0.0 && w <= last)) {
-        CGAL_precondition(std::isfinite(w));
-        const double period = 2.0 * last;
-        w = std::fmod(w, period);
-        if(w < 0) w += period;
-        if(w > last) {
-          w = period - w;
-          s[a] = -1.0;
-        }
+    for(int a = 0; a < 3; ++a) u[a] = fold(a, v[a], s[a]);
+  }
+
+  // Voxel coordinate w along axis a folded into [0, n - 1] by the mirror continuation; s: -1 where
+  // the fold reverses the axis, else 1.
+  double fold(int a, double w, double& s) const
+  {
+    s = 1.0;
+    const double last = double(n_[a] - 1);
+    if(!(w >= 0.0 && w <= last)) {
+      CGAL_precondition(std::isfinite(w));
+      const double period = 2.0 * last;
+      w = std::fmod(w, period);
+      if(w < 0) w += period;
+      if(w > last) {
+        w = period - w;
+        s = -1.0;
       }
-      u[a] = w;
     }
+    return w;
+  }
+
+  // Cell start i0 in [0, n-2] of voxel coordinate u along axis a, so that t = u - i0 is in [0, 1]
+  // (the padded index of i0 - 1 is i0), with the weights at t.
+  std::size_t cell_start(int a, double u, internal::Cubic_bspline_weights& wt) const
+  {
+    double f = std::floor(u);
+    const double top = double(n_[a] - 2);
+    if(f > top) f = top;
+    if(f < 0) f = 0;
+    wt.set(u - f);
+    return std::size_t(f);
   }
 
   // Base index of the support (padded array) and the per-axis weights.
   std::size_t support(const double u[3], internal::Cubic_bspline_weights wt[3]) const
   {
     std::size_t base = 0;
-    for(int a = 0; a < 3; ++a) {
-      // Cell start i0 in [0, n-2] so that t = u - i0 is in [0, 1]; the padded index of i0 - 1 is i0.
-      double f = std::floor(u[a]);
-      const double top = double(n_[a] - 2);
-      if(f > top) f = top;
-      if(f < 0) f = 0;
-      wt[a].set(u[a] - f);
-      base += std::size_t(f) * stride_[a];
-    }
+    for(int a = 0; a < 3; ++a) base += cell_start(a, u[a], wt[a]) * stride_[a];
     return base;
   }
 
