@@ -560,17 +560,27 @@ TEST(Volume_oracle_options, float_coefficients_match_double_coefficients)
 // derivatives() in the same order: the same values, bit for bit, inside the box and in its mirror
 // region, for an axis-aligned image and for a rotated one (the other world transform), dark or
 // bright inside.
-TEST(Volume_oracle_options, value_and_gradient_equals_derivatives)
+// A smooth function sampled on an anisotropic 23 x 19 x 17 grid of spacing `sampled_spacing`:
+// variant 0 axis-aligned and bright inside, variant 1 rotated and dark inside.
+const Eigen::Vector3d sampled_spacing(0.1, 0.12, 0.09);
+
+AG::Bspline_volume_oracle<Traits_sc> sampled_oracle(int variant, double smoothing_sigma = 0)
 {
   const auto f = [](const Eigen::Vector3d& x) { return std::sin(3 * x[0]) + std::cos(2 * x[1]) * x[2] + 0.3 * x[0] * x[1]; };
-  const Eigen::Vector3d spacing(0.1, 0.12, 0.09), origin(-1.1, -0.9, -0.8);
   const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const auto img = AG::Volume_image<double, double>::sample(f, {{23, 19, 17}}, sampled_spacing, Eigen::Vector3d(-1.1, -0.9, -0.8),
+                                                            variant == 0 ? Eigen::Matrix3d::Identity() : rotation);
+  AG::Bspline_volume_options opt;
+  opt.inside_is_above_iso = variant == 0;
+  opt.smoothing_sigma = smoothing_sigma;
+  return AG::Bspline_volume_oracle<Traits_sc>(img, 0.5, opt);
+}
+
+TEST(Volume_oracle_options, value_and_gradient_equals_derivatives)
+{
+  const Eigen::Vector3d& spacing = sampled_spacing;
   for(int variant = 0; variant < 2; ++variant) {
-    const auto img = AG::Volume_image<double, double>::sample(f, {{23, 19, 17}}, spacing, origin,
-                                                              variant == 0 ? Eigen::Matrix3d::Identity() : rotation);
-    AG::Bspline_volume_options opt;
-    opt.inside_is_above_iso = variant == 0;
-    const AG::Bspline_volume_oracle<Traits_sc> o(img, 0.5, opt);
+    const AG::Bspline_volume_oracle<Traits_sc> o = sampled_oracle(variant);
     const auto box = o.bounding_box();
     Lcg rng(5 + variant);
     int checked = 0;
@@ -599,16 +609,9 @@ TEST(Volume_oracle_options, value_and_gradient_equals_derivatives)
 // node). ASSERT_EQ: the same sums in the same order, not a tolerance.
 TEST(Volume_oracle_options, lattice_values_and_gradients_equal_value_and_gradient)
 {
-  const auto f = [](const Eigen::Vector3d& x) { return std::sin(3 * x[0]) + std::cos(2 * x[1]) * x[2] + 0.3 * x[0] * x[1]; };
-  const Eigen::Vector3d spacing(0.1, 0.12, 0.09), origin(-1.1, -0.9, -0.8);
-  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Vector3d& spacing = sampled_spacing;
   for(int variant = 0; variant < 2; ++variant) {
-    const auto img = AG::Volume_image<double, double>::sample(f, {{23, 19, 17}}, spacing, origin,
-                                                              variant == 0 ? Eigen::Matrix3d::Identity() : rotation);
-    AG::Bspline_volume_options opt;
-    opt.inside_is_above_iso = variant == 0;
-    opt.smoothing_sigma = 0.1;
-    const AG::Bspline_volume_oracle<Traits_sc> o(img, 0.5, opt);
+    const AG::Bspline_volume_oracle<Traits_sc> o = sampled_oracle(variant, 0.1);
     const auto box = o.bounding_box();
     Lcg rng(21 + variant);
     int nodes = 0;
