@@ -207,20 +207,24 @@ TEST(Volume_bspline_basis, closed_form_weights_equal_boost_cardinal_b_spline)
 // The prefilter inverts the sampled B-spline (1/6, 4/6, 1/6) with mirror boundary: applying that
 // filter to the coefficients gives the data back. Lines of 2 to 70 samples cover the exact
 // (short) and truncated (long) initialisations; random data, so no structure hides an error.
-// The filter is stable (pole 0.27): 1e-13 absolute on data in [-1, 1].
+// The filter is stable (pole 0.27): 1e-13 absolute on data in [-1, 1]. The lines go through the
+// filter as the oracle runs it, 8 interleaved at a time.
 TEST(Volume_bspline_basis, prefilter_inverts_sampled_bspline_on_every_length)
 {
+  const int L = AG::internal::Batch_lines;
   Lcg rng(7);
   for(std::size_t n = 2; n <= 70; ++n) {
-    std::vector<double> data(n), c(n), tmp(n);
+    std::vector<double> data(n * L), c(n * L), tmp(n * L);
     for(double& v : data) v = rng();
     c = data;
-    AG::internal::bspline_prefilter_line(c.data(), n, 1, tmp.data());
-    for(std::ptrdiff_t k = 0; k < std::ptrdiff_t(n); ++k) {
-      const std::ptrdiff_t nn = std::ptrdiff_t(n);
-      const double back = (c[AG::internal::mirror_index(k - 1, nn)] + 4 * c[k] + c[AG::internal::mirror_index(k + 1, nn)]) / 6;
-      EXPECT_NEAR(back, data[k], 1e-13) << "n " << n << " k " << k;
-    }
+    AG::internal::bspline_prefilter_lines<AG::internal::Batch_lines>(c.data(), n, L, tmp.data());
+    for(int l = 0; l < L; ++l)
+      for(std::ptrdiff_t k = 0; k < std::ptrdiff_t(n); ++k) {
+        const std::ptrdiff_t nn = std::ptrdiff_t(n);
+        auto at = [&](std::ptrdiff_t m) { return c[std::size_t(AG::internal::mirror_index(m, nn)) * L + std::size_t(l)]; };
+        const double back = (at(k - 1) + 4 * at(k) + at(k + 1)) / 6;
+        EXPECT_NEAR(back, data[std::size_t(k) * L + std::size_t(l)], 1e-13) << "n " << n << " line " << l << " k " << k;
+      }
   }
 }
 
@@ -643,6 +647,11 @@ TEST(Volume_oracle_options, lattice_values_and_gradients_equal_value_and_gradien
     }
     EXPECT_GT(nodes, 2000);
   }
+  const AG::Bspline_volume_oracle<Traits_sc> o = sampled_oracle(0);
+  double c[9] = {0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}, fl[512];
+  Eigen::Vector3d gl[512];
+  AG_EXPECT_INVALID((o.values_and_gradients_on_lattice(c, 9, c, 2, c, 2, fl, gl)), "x size 9");
+  AG_EXPECT_INVALID((o.values_and_gradients_on_lattice(c, 2, c, 0, c, 2, fl, gl)), "y size 0");
 }
 
 // inside_is_above_iso = false (an image whose inside is dark): value and iso are negated, so

@@ -247,16 +247,23 @@ public:
   once for all the nodes that need it, in the same order as for one node: for a brick of
   \f$ 8^3 \f$ nodes about 3.5 times fewer multiply-adds. `make_implicit_band()` evaluates its
   candidate bricks so. (With a frame that is not axis-aligned the nodes are evaluated one by one.)
-  \pre the coordinates are finite, and the sizes between 1 and 8.
+  \pre the coordinates are finite.
+  \throws Invalid_input naming the size if `nx`, `ny` or `nz` is not between 1 and 8.
   */
   void values_and_gradients_on_lattice(const FT* xs, int nx, const FT* ys, int ny, const FT* zs, int nz, FT* f,
                                        Vector* gradient) const
   {
-    CGAL_precondition(nx >= 1 && nx <= 8 && ny >= 1 && ny <= 8 && nz >= 1 && nz <= 8);
+    if(!(nx >= 1 && nx <= 8 && ny >= 1 && ny <= 8 && nz >= 1 && nz <= 8)) {
+      const char axis = nx < 1 || nx > 8 ? 'x' : (ny < 1 || ny > 8 ? 'y' : 'z');
+      std::ostringstream os;
+      os << "Bspline_volume_oracle::values_and_gradients_on_lattice: " << axis << " size "
+         << (axis == 'x' ? nx : (axis == 'y' ? ny : nz)) << " is not between 1 and 8";
+      throw Invalid_input(os.str());
+    }
     const FT* coords[3] = {xs, ys, zs};
     const int n[3] = {nx, ny, nz};
-    // Per axis and node: the folded voxel coordinate, its mirror sign, cell and weights.
-    double u[3][8], sg[3][8];
+    // Per axis and node: the mirror sign of the folded voxel coordinate, its cell and weights.
+    double sg[3][8];
     internal::Cubic_bspline_weights wt[3][8];
     std::size_t cell[3][8], lo[3], len[3];
     bool separable = axis_aligned_;
@@ -264,8 +271,8 @@ public:
       lo[a] = std::numeric_limits<std::size_t>::max();
       std::size_t hi = 0;
       for(int t = 0; t < n[a]; ++t) {
-        u[a][t] = fold(a, (CGAL::to_double(coords[a][t]) - origin_[a]) * to_voxel_(a, a), sg[a][t]);
-        cell[a][t] = cell_start(a, u[a][t], wt[a][t]);
+        const double u = fold(a, (CGAL::to_double(coords[a][t]) - origin_[a]) * to_voxel_(a, a), sg[a][t]);
+        cell[a][t] = cell_start(a, u, wt[a][t]);
         lo[a] = (std::min)(lo[a], cell[a][t]);
         hi = (std::max)(hi, cell[a][t]);
       }

@@ -112,12 +112,6 @@ inline void bspline_prefilter_lines(double* c, std::size_t n, std::size_t stride
     for(int l = 0; l < L; ++l) c[k * stride + l] = tmp[k * L + l];
 }
 
-// The prefilter of one line c[0], c[stride], ..., c[(n-1)*stride]; tmp: n doubles.
-inline void bspline_prefilter_line(double* c, std::size_t n, std::size_t stride, double* tmp)
-{
-  bspline_prefilter_lines<1>(c, n, stride, tmp);
-}
-
 // Normalised sampled Gaussian of standard deviation sigma (in samples), truncated at 4 sigma
 // (the lost mass is below 1e-4 and is renormalised away). Empty when sigma <= 0.
 inline std::vector<double> gaussian_kernel(double sigma)
