@@ -217,7 +217,7 @@ TEST(Volume_bspline_basis, prefilter_inverts_sampled_bspline_on_every_length)
     std::vector<double> data(n * L), c(n * L), tmp(n * L);
     for(double& v : data) v = rng();
     c = data;
-    AG::internal::bspline_prefilter_lines<AG::internal::Batch_lines>(c.data(), n, L, tmp.data());
+    AG::internal::bspline_prefilter_lines<AG::internal::Batch_lines>(c.data(), n, tmp.data());
     for(int l = 0; l < L; ++l)
       for(std::ptrdiff_t k = 0; k < std::ptrdiff_t(n); ++k) {
         const std::ptrdiff_t nn = std::ptrdiff_t(n);

@@ -481,14 +481,14 @@ private:
         const std::vector<double> kernel = internal::gaussian_kernel(options_.smoothing_sigma / h);
         if(kernel.size() > 1)
           internal::for_each_line(c, dims, cs, a, dims[a] + kernel.size(), [&kernel](double* q, std::size_t n, double* tmp) {
-            internal::convolve_lines<internal::Batch_lines>(q, n, internal::Batch_lines, kernel, tmp);
+            internal::convolve_lines<internal::Batch_lines>(q, n, kernel, tmp);
           });
       }
     }
     if(options_.interpolating)
       for(int a = 0; a < 3; ++a)
         internal::for_each_line(c, dims, cs, a, dims[a], [](double* q, std::size_t n, double* tmp) {
-          internal::bspline_prefilter_lines<internal::Batch_lines>(q, n, internal::Batch_lines, tmp);
+          internal::bspline_prefilter_lines<internal::Batch_lines>(q, n, tmp);
         });
 
     // Every padded row is its mirrored interior row, with the two ends mirrored along x (the

@@ -67,20 +67,20 @@ inline std::ptrdiff_t mirror_index(std::ptrdiff_t m, std::ptrdiff_t n)
 }
 
 // In-place interpolating cubic B-spline prefilter of L interleaved lines: sample k of line l is
-// c[k * stride + l], k < n (recursive causal + anticausal filter with pole z = sqrt(3) - 2, gain 6,
+// c[k * L + l], k < n (recursive causal + anticausal filter with pole z = sqrt(3) - 2, gain 6,
 // mirror boundary; the initial causal value is the exact mirror sum when the line is shorter than
 // the horizon at which |z|^k drops under 1e-17, else the sum truncated there). Afterwards the spline
 // sum_k c_k beta3(x-k) equals the input at every integer x. tmp: scratch of at least n * L doubles.
 // Each line gets the same operations, in the same order, whatever L: with L = 8 the recursions of
 // the lines overlap (each alone is a chain of dependent multiply-adds) and vectorise.
 template <int L>
-inline void bspline_prefilter_lines(double* c, std::size_t n, std::size_t stride, double* tmp)
+inline void bspline_prefilter_lines(double* c, std::size_t n, double* tmp)
 {
   if(n < 2) return;
   const double z = std::sqrt(3.0) - 2.0;
   const double gain = (1.0 - z) * (1.0 - 1.0 / z); // = 6
   for(std::size_t k = 0; k < n; ++k)
-    for(int l = 0; l < L; ++l) tmp[k * L + l] = c[k * stride + l] * gain;
+    for(int l = 0; l < L; ++l) tmp[k * L + l] = c[k * L + l] * gain;
   const std::ptrdiff_t nn = std::ptrdiff_t(n);
   const std::ptrdiff_t period = 2 * (nn - 1);
   static const std::ptrdiff_t horizon = std::ptrdiff_t(std::ceil(std::log(1e-17) / std::log(std::abs(z))));
@@ -109,7 +109,7 @@ inline void bspline_prefilter_lines(double* c, std::size_t n, std::size_t stride
   for(std::size_t k = n - 1; k-- > 0;)
     for(int l = 0; l < L; ++l) tmp[k * L + l] = z * (tmp[(k + 1) * L + l] - tmp[k * L + l]);
   for(std::size_t k = 0; k < n; ++k)
-    for(int l = 0; l < L; ++l) c[k * stride + l] = tmp[k * L + l];
+    for(int l = 0; l < L; ++l) c[k * L + l] = tmp[k * L + l];
 }
 
 // Normalised sampled Gaussian of standard deviation sigma (in samples), truncated at 4 sigma
@@ -126,19 +126,18 @@ inline std::vector<double> gaussian_kernel(double sigma)
   return k;
 }
 
-// Convolves L interleaved lines (sample k of line l at c[k * stride + l], k < n) with `kernel` (odd
+// Convolves L interleaved lines (sample k of line l at c[k * L + l], k < n) with `kernel` (odd
 // size), mirror boundary. tmp: scratch of at least (n + kernel.size()) * L doubles.
 // The lines are first extended by mirror symmetry (no index folding in the inner loop); the sums
 // are the same, term by term and in the same order, as with folded indices, and the same for every
 // L. The L sums of one sample stay in registers over the taps (vectorised across the lines).
 template <int L>
-inline void convolve_lines(double* c, std::size_t n, std::size_t stride, const std::vector<double>& kernel,
-                           double* tmp)
+inline void convolve_lines(double* c, std::size_t n, const std::vector<double>& kernel, double* tmp)
 {
   const std::ptrdiff_t r = std::ptrdiff_t(kernel.size() / 2), nn = std::ptrdiff_t(n);
   double* e = tmp;  // the extended lines
   for(std::ptrdiff_t j = 0; j < nn + 2 * r; ++j) {
-    const double* src = c + std::size_t(mirror_index(j - r, nn)) * stride;
+    const double* src = c + std::size_t(mirror_index(j - r, nn)) * L;
     for(int l = 0; l < L; ++l) e[std::size_t(j) * L + l] = src[l];
   }
   const double* km = kernel.data();
@@ -156,7 +155,7 @@ inline void convolve_lines(double* c, std::size_t n, std::size_t stride, const s
         a2 = _mm_add_pd(a2, _mm_mul_pd(w, _mm_loadu_pd(em + 4)));
         a3 = _mm_add_pd(a3, _mm_mul_pd(w, _mm_loadu_pd(em + 6)));
       }
-      double* ck = c + k * stride;
+      double* ck = c + k * L;
       _mm_storeu_pd(ck, a0);
       _mm_storeu_pd(ck + 2, a1);
       _mm_storeu_pd(ck + 4, a2);
@@ -170,7 +169,7 @@ inline void convolve_lines(double* c, std::size_t n, std::size_t stride, const s
     const double* ek = e + k * L;
     for(std::size_t m = 0; m < taps; ++m)
       for(int l = 0; l < L; ++l) acc[l] += km[m] * ek[m * L + l];
-    for(int l = 0; l < L; ++l) c[k * stride + l] = acc[l];
+    for(int l = 0; l < L; ++l) c[k * L + l] = acc[l];
   }
 }
 
