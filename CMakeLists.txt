@@ -1,6 +1,6 @@
 # Anisotropic_geodesic: header-only CGAL-style package.
 #
-#   cmake -S . -B build [-DAG_BUILD_TESTS=ON] [-DAG_BUILD_EXAMPLES=ON]
+#   cmake -S . -B build [-DAG_BUILD_TESTS=ON] [-DAG_BUILD_EXAMPLES=ON] [-DAG_BUILD_APPS=ON]
 #         [-DAG_BUILD_BENCHMARKS=OFF] [-DAG_BUILD_DOC=ON] [-DAG_SANITIZE=OFF] [-DAG_WERROR=OFF]
 #
 # The library itself is the INTERFACE target CGAL::Anisotropic_geodesic.
@@ -28,7 +28,8 @@ if(DOXYGEN_FOUND)
 endif()
 
 option(AG_BUILD_TESTS      "Build the GoogleTest suites (test/Anisotropic_geodesic)"         ON)
-option(AG_BUILD_EXAMPLES   "Build the examples and the anisotropic_geodesic command line"    ON)
+option(AG_BUILD_EXAMPLES   "Build the examples (examples/Anisotropic_geodesic)"              ON)
+option(AG_BUILD_APPS       "Build the command line anisotropic_geodesic (apps/anisotropic_geodesic)" ON)
 option(AG_BUILD_BENCHMARKS "Build the Google Benchmark programs (benchmark/Anisotropic_geodesic)" OFF)
 option(AG_BUILD_DOC        "Add the Doxygen target 'doc'"                                    ${_ag_doc_default})
 option(AG_SANITIZE         "Compile and link everything with ASan + UBSan"                   OFF)
@@ -104,14 +105,18 @@ endif()
 
 # ---------------------------------------------------------------- sub-projects
 # Each folder is optional, so that a partial tree still configures.
-# Examples come before tests so that tests can see the command-line target,
-# and the doc target is defined before the tests so that its check can be added.
+# The doc target is defined before the tests so that its check can be added.
 if(AG_BUILD_TESTS OR AG_BUILD_EXAMPLES)
   enable_testing()   # examples are registered as tests too
 endif()
 
 if(AG_BUILD_EXAMPLES AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/examples/Anisotropic_geodesic/CMakeLists.txt")
   add_subdirectory(examples/Anisotropic_geodesic)
+endif()
+
+# The command line, with its tests (apps/anisotropic_geodesic/test) when AG_BUILD_TESTS is on.
+if(AG_BUILD_APPS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/apps/anisotropic_geodesic/CMakeLists.txt")
+  add_subdirectory(apps/anisotropic_geodesic)
 endif()
 
 if(AG_BUILD_DOC AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/doc/Anisotropic_geodesic/Doxyfile.in")
@@ -127,5 +132,5 @@ if(AG_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/benchmark/Anisotr
 endif()
 
 message(STATUS "Anisotropic_geodesic: build type ${CMAKE_BUILD_TYPE}; tests=${AG_BUILD_TESTS} "
-               "examples=${AG_BUILD_EXAMPLES} benchmarks=${AG_BUILD_BENCHMARKS} doc=${AG_BUILD_DOC} "
+               "examples=${AG_BUILD_EXAMPLES} apps=${AG_BUILD_APPS} benchmarks=${AG_BUILD_BENCHMARKS} doc=${AG_BUILD_DOC} "
                "sanitize=${AG_SANITIZE} werror=${AG_WERROR}")

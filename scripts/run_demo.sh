@@ -14,12 +14,7 @@ export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$ROOT}
 
 bash scripts/install_dependencies.sh
 
-if [[ ! -d examples/Anisotropic_geodesic/cli ]]; then
-  echo "run_demo: examples/Anisotropic_geodesic/cli/ does not exist yet; no program to build." >&2
-  exit 1
-fi
-
-cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DAG_BUILD_EXAMPLES=ON
+cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DAG_BUILD_APPS=ON
 cmake --build "$BUILD_DIR" -j "$JOBS" --target anisotropic_geodesic
 
 # The real data of the demo (skull, brain): downloaded once into data/cache/. A failure only

@@ -415,8 +415,8 @@ TYPED_TEST(IoTest, VtkPolylineFileAndBadInput)
 // compiled here with the colour map of png_picture.cpp (AG_HAVE_CIMG undefined, so neither
 // includes CImg) and checked against the closed-form picture of a sphere seen along -x.
 #ifdef AG_HAVE_NLOHMANN_JSON
-#include "../../examples/Anisotropic_geodesic/cli/png_picture.cpp"
-#include "../../examples/Anisotropic_geodesic/cli/surface_picture.cpp"
+#include "../../apps/anisotropic_geodesic/render/png_picture.cpp"
+#include "../../apps/anisotropic_geodesic/render/surface_picture.cpp"
 
 namespace {
 

@@ -1,0 +1,91 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+
+#include "commands/common_options.h"
+
+#include "commands/cli_error.h"
+#include "commands/parse_arguments.h"
+
+namespace ag_cli {
+
+po::options_description solver_options()
+{
+  po::options_description d("Solver");
+  d.add_options()
+    ("stencil", po::value<std::string>(), "local-update stencil: 4, 8 or 16 in 2D; 6 or 26 in 3D "
+                                          "(default: the library's, 16 in 2D and 26 in 3D)")
+    ("threads", po::value<std::string>(), "threads, 0 for every core (default 0); the result does not depend on it")
+    ("tolerance", po::value<std::string>(), "convergence tolerance of the FIM, in distance units (default 1e-12)")
+    ("stop-distance", po::value<std::string>(), "leave nodes farther than this unreached (default: no limit)")
+    ("init-radius", po::value<std::string>(), "nodes within this radius of a seed get the exact "
+                                              "distance of the metric frozen at the seed (default 0: the seed's cell)")
+    ("verbose", po::bool_switch(), "progress of the solve on stderr");
+  return d;
+}
+
+namespace {
+
+std::optional<double> optional_number(const po::variables_map& vm, const std::string& name, bool positive)
+{
+  if(!vm.count(name)) return std::nullopt;
+  const std::string text = vm[name].as<std::string>();
+  const double v = parse_number(name, text);
+  if(positive ? !(v > 0) : !(v >= 0))
+    throw Usage_error(bad_argument(name, text, positive ? "must be positive" : "must be non-negative"));
+  return v;
+}
+
+} // namespace
+
+Solver_settings read_solver_settings(const po::variables_map& vm, int dimension)
+{
+  Solver_settings s;
+  if(vm.count("stencil")) {
+    s.stencil = vm["stencil"].as<std::string>();
+    const bool known = dimension == 2 ? (s.stencil == "4" || s.stencil == "8" || s.stencil == "16")
+                                      : (s.stencil == "6" || s.stencil == "26");
+    if(!known)
+      throw Usage_error(bad_argument("stencil", s.stencil, dimension == 2 ? "a 2D grid takes the stencil 4, 8 or 16"
+                                                                          : "a 3D grid takes the stencil 6 or 26"));
+  }
+  if(vm.count("threads")) s.threads = parse_count("threads", vm["threads"].as<std::string>());
+  s.tolerance = optional_number(vm, "tolerance", false);
+  s.stop_distance = optional_number(vm, "stop-distance", true);
+  s.initialization_radius = optional_number(vm, "init-radius", false);
+  s.verbose = vm["verbose"].as<bool>();
+  return s;
+}
+
+po::variables_map parse_options(const std::vector<std::string>& args, const po::options_description& desc)
+{
+  po::variables_map vm;
+  try {
+    // No guessing: an abbreviated option would silently change meaning when options are added.
+    const auto style = po::command_line_style::unix_style ^ po::command_line_style::allow_guessing;
+    const po::parsed_options parsed = po::command_line_parser(args).options(desc).style(style).run();
+    const std::vector<std::string> stray = po::collect_unrecognized(parsed.options, po::include_positional);
+    if(!stray.empty())
+      throw Usage_error("unexpected argument '" + stray.front() + "' (options start with --)");
+    po::store(parsed, vm);
+    po::notify(vm);
+  } catch(const po::error& e) {
+    throw Usage_error(e.what());
+  }
+  return vm;
+}
+
+std::string required_option(const po::variables_map& vm, const std::string& name, const std::string& what)
+{
+  if(!vm.count(name)) throw Usage_error("missing --" + name + ": " + what);
+  return vm[name].as<std::string>();
+}
+
+std::vector<std::string> repeated_option(const po::variables_map& vm, const std::string& name)
+{
+  if(!vm.count(name)) return {};
+  return vm[name].as<std::vector<std::string>>();
+}
+
+} // namespace ag_cli

@@ -1,0 +1,286 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+
+// `match`: the clusters of shape A against those of one or more shapes B (paper section 5.2),
+// from the signatures that `segment` wrote to their summary.json; the optimal assignment, its
+// scores, and a scatter of (lambda_1, lambda_2) of every cluster like the paper's Fig. 7.
+
+#include "commands/cli_error.h"
+#include "commands/commands.h"
+#include "commands/segment_command.h"
+#include "commands/common_options.h"
+#include "output/output.h"
+#include "commands/parse_arguments.h"
+#include "render/surface_picture.h"
+
+#include <CGAL/Anisotropic_geodesic/Signature/match_shape_clusters.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <stdexcept>
+
+#ifdef AG_HAVE_CIMG
+#ifndef cimg_display
+#define cimg_display 0
+#endif
+#include <CImg.h>
+#endif
+
+namespace ag_cli {
+
+namespace AG = CGAL::Anisotropic_geodesic;
+
+namespace {
+
+typedef AG::Shape_cluster_signature<double> Signature;
+
+/// One segmented shape: where it came from and the signatures of the clusters of one level.
+struct Shape
+{
+  std::string option;
+  std::string source;
+  std::string name;
+  int level = 0;
+  std::vector<Signature> clusters;
+};
+
+// DIR (a folder with summary.json) or the summary file itself.
+std::string summary_path(const std::string& given)
+{
+  const std::string in_dir = join_path(given, "summary.json");
+  if(std::ifstream(in_dir).good()) return in_dir;
+  return given;
+}
+
+Shape read_shape(const std::string& option, const std::string& given, int level)
+{
+  Shape s;
+  s.option = option;
+  s.source = given;
+  const std::string path = summary_path(given);
+  std::ifstream in(path);
+  if(!in) throw Usage_error(bad_argument(option, given, "no such folder with a summary.json, nor a readable file"));
+  Json j;
+  try {
+    j = Json::parse(in);
+  } catch(const std::exception& e) {
+    throw Usage_error(bad_argument(option, given, std::string("not a JSON summary: ") + e.what()));
+  }
+  if(!j.contains("segments") || !j.contains("segmentation"))
+    throw Usage_error(bad_argument(option, given, "has no segments: make it with `anisotropic_geodesic segment`"));
+  const int levels = j["segmentation"]["levels"].get<int>();
+  s.level = level < 0 ? levels - 1 : level;
+  if(s.level >= levels)
+    throw Usage_error(bad_argument("level", std::to_string(level),
+                                   "'" + given + "' has levels 0.." + std::to_string(levels - 1)));
+  s.name = j.contains("domain") && j["domain"].contains("spec") ? j["domain"]["spec"].get<std::string>() : given;
+  for(const auto& seg : j["segments"]) {
+    if(seg["level"].get<int>() != s.level) continue;
+    Signature sg;
+    sg.label = seg["label"].get<int>();
+    sg.number_of_nodes = seg["nodes"].get<std::size_t>();
+    sg.area = seg["area"].get<double>();
+    const auto& ev = seg["signature"]["eigenvalues"];
+    const auto& mean = seg["signature"]["mean"];
+    if(!ev.is_array() || ev.size() != 4 || !mean.is_array() || mean.size() != 4)
+      throw Usage_error(bad_argument(option, given, "segment " + std::to_string(sg.label) +
+                                                        " has no 4 signature eigenvalues"));
+    for(int k = 0; k < 4; ++k) {
+      if(!ev[std::size_t(k)].is_number())  // null in JSON: not finite when written
+        throw Usage_error(bad_argument(option, given, "segment " + std::to_string(sg.label) +
+                                                          " has a signature eigenvalue that is not finite"));
+      sg.eigenvalues[std::size_t(k)] = ev[std::size_t(k)].get<double>();
+      sg.mean[k] = mean[std::size_t(k)].get<double>();
+    }
+    s.clusters.push_back(sg);
+  }
+  std::sort(s.clusters.begin(), s.clusters.end(), [](const Signature& a, const Signature& b) { return a.label < b.label; });
+  if(s.clusters.empty()) throw Usage_error(bad_argument(option, given, "has no segments at level " + std::to_string(s.level)));
+  return s;
+}
+
+po::options_description match_options()
+{
+  po::options_description d("Matching");
+  d.add_options()
+    ("help,h", "print this help and exit")
+    ("a", po::value<std::string>(), "the first shape: an output folder of `segment` (or its summary.json)")
+    ("b", po::value<std::vector<std::string>>(), "a shape to match against the first; repeatable")
+    ("level", po::value<std::string>(), "the segmentation level to compare (default: each shape's finest)")
+    ("title", po::value<std::string>(), "caption of the scatter picture")
+    ("out", po::value<std::string>(), "output directory");
+  return d;
+}
+
+#ifdef AG_HAVE_CIMG
+// (lambda_1, lambda_2) of every cluster of every shape, one colour per shape, lines between the
+// pairs of the matching of A with each B; log-log axes, as eigenvalues span decades.
+void write_scatter_png(const std::vector<Shape>& shapes, const std::vector<AG::Shape_cluster_matching<double>>& matchings,
+                       const std::string& title, const std::string& path)
+{
+  using cimg_library::CImg;
+  cimg_library::cimg::exception_mode(0);
+  const int W = 720, H = 600, left = 80, right = 190, top = 40, bottom = 60;
+  double lo1 = std::numeric_limits<double>::infinity(), hi1 = 0, lo2 = lo1, hi2 = 0;
+  auto floor_of = [](double v) { return std::max(v, 1e-12); };
+  for(const Shape& s : shapes)
+    for(const Signature& c : s.clusters) {
+      lo1 = std::min(lo1, floor_of(c.eigenvalues[0]));
+      hi1 = std::max(hi1, floor_of(c.eigenvalues[0]));
+      lo2 = std::min(lo2, floor_of(c.eigenvalues[1]));
+      hi2 = std::max(hi2, floor_of(c.eigenvalues[1]));
+    }
+  const double a1 = std::floor(std::log10(lo1)), b1 = std::max(a1 + 1, std::ceil(std::log10(hi1)));
+  const double a2 = std::floor(std::log10(lo2)), b2 = std::max(a2 + 1, std::ceil(std::log10(hi2)));
+  auto px = [&](double l1) { return left + (std::log10(floor_of(l1)) - a1) / (b1 - a1) * (W - left - right); };
+  auto py = [&](double l2) { return H - bottom - (std::log10(floor_of(l2)) - a2) / (b2 - a2) * (H - top - bottom); };
+  CImg<unsigned char> img(W, H, 1, 3, 255);
+  const unsigned char black[3] = {0, 0, 0}, grey[3] = {210, 210, 210};
+  for(double e = a1; e <= b1 + 1e-9; e += 1) {
+    const int x = int(std::lround(px(std::pow(10.0, e))));
+    img.draw_line(x, top, x, H - bottom, grey);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "1e%d", int(e));
+    img.draw_text(x - 14, H - bottom + 6, buf, black, 0, 1, 16);
+  }
+  for(double e = a2; e <= b2 + 1e-9; e += 1) {
+    const int y = int(std::lround(py(std::pow(10.0, e))));
+    img.draw_line(left, y, W - right, y, grey);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "1e%d", int(e));
+    img.draw_text(left - 44, y - 8, buf, black, 0, 1, 16);
+  }
+  img.draw_rectangle(left, top, W - right, H - bottom, black, 1.f, ~0U);
+  img.draw_text((W - right + left) / 2 - 40, H - 26, "lambda_1 (log)", black, 0, 1, 18);
+  img.draw_text(6, top - 30, "lambda_2 (log)", black, 0, 1, 18);
+  if(!title.empty()) img.draw_text(left + 120, 8, title.c_str(), black, 0, 1, 20);
+  auto colour = [](std::size_t i) {
+    const Rgb8 c = label_colour(int(i) + 1);
+    return std::array<unsigned char, 3>{{c[0], c[1], c[2]}};
+  };
+  for(std::size_t b = 0; b < matchings.size(); ++b)
+    for(const auto& pr : matchings[b].pairs) {
+      const Signature& ca = shapes[0].clusters[std::size_t(pr.first)];
+      const Signature& cb = shapes[b + 1].clusters[std::size_t(pr.second)];
+      img.draw_line(int(px(ca.eigenvalues[0])), int(py(ca.eigenvalues[1])), int(px(cb.eigenvalues[0])),
+                    int(py(cb.eigenvalues[1])), grey);
+    }
+  // The shapes B as filled dots, then A as thick rings on top, so that a perfect match shows both.
+  auto mark = [&](std::size_t i, int x, int y) {
+    const auto c = colour(i);
+    if(i == 0) {
+      for(int r = 7; r <= 9; ++r) img.draw_circle(x, y, r, c.data(), 1.f, ~0U);
+      img.draw_circle(x, y, 10, black, 1.f, ~0U);
+    } else {
+      img.draw_circle(x, y, 5, black);
+      img.draw_circle(x, y, 4, c.data());
+    }
+  };
+  for(std::size_t k = shapes.size(); k-- > 0;) {
+    for(const Signature& s : shapes[k].clusters)
+      mark(k, int(std::lround(px(s.eigenvalues[0]))), int(std::lround(py(s.eigenvalues[1]))));
+  }
+  for(std::size_t i = 0; i < shapes.size(); ++i) {
+    const int ly = top + 10 + int(i) * 24;
+    mark(i, W - right + 16, ly + 8);
+    std::string name = (i == 0 ? "A: " : "B: ") + shapes[i].name;
+    if(name.size() > 22) name = name.substr(0, 21) + "~";
+    img.draw_text(W - right + 28, ly, name.c_str(), black, 0, 1, 16);
+  }
+  try {
+    img.save_png(path.c_str());
+  } catch(const cimg_library::CImgException&) {
+    throw std::runtime_error("cannot write '" + path + "'");
+  }
+}
+#endif
+
+} // namespace
+
+Json match_shapes(const std::string& a, const std::vector<std::string>& bs, int level, const std::string& title,
+                  const Output_target& out)
+{
+  const std::string& dir = out.directory;
+  std::vector<Shape> shapes{read_shape("a", a, level)};
+  for(const std::string& b : bs) shapes.push_back(read_shape("b", b, level));
+  prepare_output_directory(dir);
+
+  std::vector<AG::Shape_cluster_matching<double>> matchings;
+  Json matches = Json::array();
+  for(std::size_t i = 1; i < shapes.size(); ++i) {
+    matchings.push_back(AG::match_shape_clusters(shapes[0].clusters, shapes[i].clusters));
+    const auto& m = matchings.back();
+    Json pairs = Json::array();
+    for(const auto& pr : m.pairs)
+      pairs.push_back({{"a", shapes[0].clusters[std::size_t(pr.first)].label},
+                       {"b", shapes[i].clusters[std::size_t(pr.second)].label},
+                       {"distance", pr.distance},
+                       {"similarity", pr.similarity}});
+    Json ua = Json::array(), ub = Json::array();
+    for(int k : m.unmatched_first) ua.push_back(shapes[0].clusters[std::size_t(k)].label);
+    for(int k : m.unmatched_second) ub.push_back(shapes[i].clusters[std::size_t(k)].label);
+    matches.push_back({{"b", shapes[i].source},
+                       {"b_name", shapes[i].name},
+                       {"b_level", shapes[i].level},
+                       {"pairs", pairs},
+                       {"unmatched_a", ua},
+                       {"unmatched_b", ub},
+                       {"total_distance", m.total_distance},
+                       {"similarity", m.similarity}});
+  }
+  Json files = {"summary.json"};
+  Json j;
+  j["program"] = {{"name", "anisotropic_geodesic"}, {"subcommand", "match"}};
+  j["command"] = out.command_line;
+  j["a"] = {{"source", shapes[0].source}, {"name", shapes[0].name}, {"level", shapes[0].level},
+            {"clusters", shapes[0].clusters.size()}};
+  j["distance"] = "|lambda_a - lambda_b| / (|lambda_a| + |lambda_b|) of the sorted signature eigenvalues";
+  j["matches"] = matches;
+#ifdef AG_HAVE_CIMG
+  write_scatter_png(shapes, matchings, title, join_path(dir, "scatter.png"));
+  files.push_back("scatter.png");
+  j["picture"] = {{"file", "scatter.png"}};
+#endif
+  j["files"] = files;
+  write_json(join_path(dir, "summary.json"), j);
+  return j;
+}
+
+int run_match(const Invocation& in)
+{
+  const po::variables_map vm = parse_options(in.args, match_options());
+  if(vm.count("help")) {
+    std::cout << "usage: anisotropic_geodesic match --a DIR_A --b DIR_B [--b DIR_C ...] [--level L] --out DIR\n\n"
+                 "Matches the clusters of shape A with those of every shape B by their signatures (paper\n"
+                 "section 5.2): the optimal assignment minimising the sum of the relative distances of the\n"
+                 "eigenvalue vectors, with a similarity 1 - distance per pair and its mean per shape. The shapes\n"
+                 "are output folders of `segment`. Writes DIR/summary.json (matches) and DIR/scatter.png\n"
+                 "((lambda_1, lambda_2) of every cluster, one colour per shape).\n\n"
+              << match_options() << "\nexample:\n"
+              << "  anisotropic_geodesic segment --surface torus:2,1 --out seg_a\n"
+                 "  anisotropic_geodesic segment --surface torus:4,2 --out seg_b\n"
+                 "  anisotropic_geodesic match --a seg_a --b seg_b --out match_ab\n";
+    return 0;
+  }
+  const int level = vm.count("level") ? parse_count("level", vm["level"].as<std::string>()) : -1;
+  const std::string a = required_option(vm, "a", "give the first shape, an output folder of `segment`");
+  const std::vector<std::string> bs = repeated_option(vm, "b");
+  if(bs.empty()) throw Usage_error("missing --b: give at least one shape to match against --a");
+  Output_target out;
+  out.directory = required_option(vm, "out", "give the output directory, for instance --out result");
+  out.command_line = in.command_line;
+  const Json j = match_shapes(a, bs, level, vm.count("title") ? vm["title"].as<std::string>() : "cluster signatures", out);
+  for(const auto& m : j["matches"])
+    std::cout << "match: " << j["a"]["name"].get<std::string>() << " vs " << m["b_name"].get<std::string>() << ": "
+              << m["pairs"].size() << " pairs, similarity " << m["similarity"].get<double>() << "\n";
+  for(const auto& f : j["files"]) std::cout << "wrote " << join_path(out.directory, f.get<std::string>()) << "\n";
+  return 0;
+}
+
+} // namespace ag_cli

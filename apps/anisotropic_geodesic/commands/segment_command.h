@@ -1,0 +1,124 @@
+// Copyright (c) 2026 The Anisotropic_geodesic developers.
+// SPDX-License-Identifier: LGPL-3.0-or-later OR LicenseRef-Commercial
+//
+// Author(s): The Anisotropic_geodesic developers
+
+// `segment` and `match` as functions, for their subcommands and for the demo's gallery.
+
+#ifndef AG_CLI_SEGMENT_COMMAND_H
+#define AG_CLI_SEGMENT_COMMAND_H
+
+#include "commands/demo_case.h"
+#include "domains/mesh_problem.h"
+#include "output/output.h"
+#include "domains/plane_problem.h"
+#include "domains/surface_model.h"
+#include "render/surface_picture.h"
+#include "domains/surface_problem.h"
+
+#include <CGAL/Anisotropic_geodesic/Segmentation/segment_into_shape_clusters.h>
+#include <CGAL/Anisotropic_geodesic/Signature/shape_cluster_signature.h>
+
+#include <array>
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace ag_cli {
+
+/// A segmentation of a parametric surface as read from the command line.
+struct Segment_problem
+{
+  explicit Segment_problem(Any_surface s) : surface(std::move(s)) {}
+  Any_surface surface;
+  /// The surface spec as written.
+  std::string surface_spec;
+  /// Nodes along u and v.
+  std::array<int, 2> grid{{200, 200}};
+  /// "difference" (MDC, seeds by g1 g2) or "curvature" (MC, seeds by |K|).
+  Surface_metric_spec metric;
+  /// Levels, radii and their reading; the solver entry is filled from `solver`.
+  CGAL::Anisotropic_geodesic::Shape_cluster_options<double> options;
+  Solver_settings solver;
+};
+
+/// A segmentation of a triangle mesh (`segment --mesh FILE`): the mesh, metric (difference or
+/// curvature) and view of `mesh`, and the levels.
+struct Mesh_segment_problem
+{
+  Mesh_problem mesh;
+  CGAL::Anisotropic_geodesic::Shape_cluster_options<double> options;
+};
+
+/*!
+Segments `p.surface` and writes into `out.directory`: summary.json (`segmentation` with the
+statistics and the clusters per level, `segments` [{level, label, parent, seed {at, point},
+epsilon, nodes, area, signature {eigenvalues, mean}}]), segments.png (one panel per level,
+clusters in distinct colours, seeds as dots) and segments.ply (the finest labels per vertex).
+*/
+Json segment_surface(const Segment_problem& p, const Output_target& out);
+
+/*!
+Segments the mesh of `p` and writes the same files as `segment_surface()` (summary.json with
+`segmentation` and `segments`, the seeds as vertices; segments.png; segments.ply with the labels
+on the mesh), so that `match` compares mesh and surface segmentations alike.
+*/
+Json segment_mesh(const Mesh_segment_problem& p, const Output_target& out);
+
+/// The `segments` entry of cluster `c` of `level` with its seed (`seed`: at, point, ...) and
+/// its signature, as `match` reads it.
+template <class Cluster, class FT>
+Json segment_json(int level, const Cluster& c, Json seed, const CGAL::Anisotropic_geodesic::Shape_cluster_signature<FT>& sg)
+{
+  return {{"level", level},
+          {"label", c.label},
+          {"parent", c.parent},
+          {"seed", std::move(seed)},
+          {"epsilon", c.epsilon},
+          {"nodes", c.number_of_nodes},
+          {"area", sg.area},
+          {"signature",
+           {{"eigenvalues", {sg.eigenvalues[0], sg.eigenvalues[1], sg.eigenvalues[2], sg.eigenvalues[3]}},
+            {"mean", {sg.mean[0], sg.mean[1], sg.mean[2], sg.mean[3]}}}}};
+}
+
+/// The `segmentation` entry of summary.json (levels, radii, seed order, statistics, `per_level`).
+Json segmentation_json(int levels, const CGAL::Anisotropic_geodesic::Shape_cluster_options<double>& options,
+                       const std::string& key_name, const std::string& mode,
+                       const CGAL::Anisotropic_geodesic::Shape_cluster_statistics& statistics, Json per_level);
+
+/*!
+Draws `panels` (one per level) to segments.png when pictures are available, completes `j` with
+`solver`, `segments`, `pictures`, `files` (`files` plus the picture) and `timings` (the output
+time since `output_start`), writes `out.directory`/summary.json and returns `j`: the end that
+`segment_surface()` and `segment_mesh()` share.
+*/
+Json finish_segment_summary(Json j, const std::vector<Surface_panel>& panels, View view,
+                            const CGAL::Anisotropic_geodesic::Shape_cluster_statistics& statistics, int threads,
+                            double segment_seconds, Json segments, Json files,
+                            std::chrono::steady_clock::time_point output_start, const Output_target& out);
+
+/// The caption of a level's panel.
+std::string level_title(const std::string& title, int level, std::size_t clusters);
+
+/*!
+Matches the clusters (at `level`, -1: each shape's finest) of the segmented shape `a` with those
+of every shape of `bs` (output folders of `segment`, or their summary.json), and writes
+summary.json (`matches`) and scatter.png into `out.directory`. Throws Usage_error naming the
+option and the folder for a missing or malformed summary.
+*/
+Json match_shapes(const std::string& a, const std::vector<std::string>& bs, int level, const std::string& title,
+                  const Output_target& out);
+
+/*!
+The demo's segmentation gallery and matching figure: `segment_compound_cylinder` and
+`segment_face` (MDC, two levels, paper Fig. 3 and 8), `segment_torus` and `segment_torus_scaled`
+(the torus and its copy scaled by two), and `match` (the two tori and the face, paper Fig. 7),
+which reads the folders of the segment cases beside its own. `common` carries --threads and
+--verbose.
+*/
+std::vector<Demo_case> segment_demo_cases(const Solver_settings& common);
+
+} // namespace ag_cli
+
+#endif // AG_CLI_SEGMENT_COMMAND_H
