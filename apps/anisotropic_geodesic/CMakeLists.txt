@@ -1,6 +1,10 @@
-# The command-line application `anisotropic_geodesic`: main.cpp and the sources of commands/
-# (the subcommands and their options), domains/ (what each domain reads and solves), run/ (what
-# every run shares around the solver), output/ (folders, summary.json) and render/ (pictures).
+# The command-line application `anisotropic_geodesic`: main.cpp and the sources of
+#   commands/  the subcommands, their options and the parsers of option values, the demo's gallery;
+#   domains/   per domain (plane, surface, implicit and volume, mesh): its problem as read from the
+#              command line (*_options.cpp) and its adapter of the run pipeline (*_problem.cpp);
+#   run/       the one run pipeline of distance and path (solve, paths, compared metrics, outputs)
+#              and the solver calls the adapters share;
+#   output/    folders, summary.json;  render/  the pictures.
 # Included from the top-level CMakeLists.txt (option AG_BUILD_APPS); its tests are in test/.
 
 find_package(Boost REQUIRED COMPONENTS program_options)

@@ -88,4 +88,31 @@ std::vector<std::string> repeated_option(const po::variables_map& vm, const std:
   return vm[name].as<std::vector<std::string>>();
 }
 
+std::optional<std::string> optional_option(const po::variables_map& vm, const std::string& name)
+{
+  if(!vm.count(name)) return std::nullopt;
+  return vm[name].as<std::string>();
+}
+
+std::string option_or(const po::variables_map& vm, const std::string& name, const std::string& fallback)
+{
+  return vm.count(name) ? vm[name].as<std::string>() : fallback;
+}
+
+Output_target read_output_target(const po::variables_map& vm, const Invocation& in)
+{
+  Output_target out;
+  out.directory = required_option(vm, "out", "give the output directory, for instance --out result");
+  out.command_line = in.command_line;
+  return out;
+}
+
+std::string read_path_direction(const po::variables_map& vm)
+{
+  const std::string d = option_or(vm, "direction", "characteristic");
+  if(d != "characteristic" && d != "steepest")
+    throw Usage_error(bad_argument("direction", d, "characteristic or steepest"));
+  return d;
+}
+
 } // namespace ag_cli

@@ -3,17 +3,19 @@
 //
 // Author(s): The Anisotropic_geodesic developers
 
-// One case of `anisotropic_geodesic demo`. Each domain's command file lists its cases; the demo
-// runs them in turn into their own subfolders and shows them by group in index.html.
+// One case of `anisotropic_geodesic demo`. The gallery (demo_gallery.cpp) lists the cases by
+// domain; the demo runs them in turn into their own subfolders and shows them by group in
+// index.html.
 
 #ifndef AG_CLI_DEMO_CASE_H
 #define AG_CLI_DEMO_CASE_H
 
 #include "output/output.h"
-#include "domains/plane_problem.h"
+#include "run/settings.h"
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace ag_cli {
 
@@ -26,6 +28,14 @@ struct Demo_case
   std::function<Json(const Output_target&)> run;
   std::function<std::string(const Json&)> caption;
 };
+
+/*!
+The cases of the demo, by group: the plane, parametric surfaces, implicit surfaces and volume
+images (`implicit_torus`, `skull`, `brain`), triangle meshes (`cactus`, `bunny`), shape clusters
+and their matching. A case whose data file (data/cache/, scripts/fetch_data.sh) is missing is
+left out with a line on stdout. `common` carries the demo's --threads and --verbose.
+*/
+std::vector<Demo_case> demo_cases(const Solver_settings& common);
 
 } // namespace ag_cli
 

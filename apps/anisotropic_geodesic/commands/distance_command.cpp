@@ -3,28 +3,21 @@
 //
 // Author(s): The Anisotropic_geodesic developers
 
-// `anisotropic_geodesic distance`: options -> Plane_problem -> run_plane_problem -> a few lines
-// on stdout. Later domains (--surface, --implicit, --volume, --mesh) add their own problem type.
+// `anisotropic_geodesic distance`: the options of every domain, and the run of the domain named
+// (--plane, --surface, --implicit, --volume, --mesh).
 
 #include "commands/cli_error.h"
 #include "commands/commands.h"
-#include "commands/implicit_command.h"
-#include "domains/implicit_problem.h"
-#include "commands/mesh_command.h"
 #include "commands/common_options.h"
-#include "output/output.h"
-#include "commands/parse_arguments.h"
+#include "domains/implicit_problem.h"
+#include "domains/mesh_problem.h"
 #include "domains/plane_problem.h"
-#include "commands/surface_command.h"
 #include "domains/surface_model.h"
+#include "domains/surface_problem.h"
 
 #include <iostream>
 
 namespace ag_cli {
-
-namespace {
-
-} // namespace
 
 po::options_description distance_options()
 {
@@ -86,34 +79,6 @@ void print_help(std::ostream& os)
         "      --probe 0.1,0.2,0 --out out_cactus\n";
 }
 
-Plane_problem read_plane_problem(const po::variables_map& vm)
-{
-  Plane_problem p;
-  p.sizes = parse_grid_sizes("grid", required_option(vm, "grid", "give the grid size, for instance --grid 101x101"));
-  p.dimension = int(p.sizes.size());
-  p.extent = parse_extent("extent", vm.count("extent") ? vm["extent"].as<std::string>() : "-1,1", p.dimension);
-  p.periodic = vm.count("periodic") ? parse_periodic_axes("periodic", vm["periodic"].as<std::string>(), p.dimension)
-                                    : std::vector<bool>(p.dimension, false);
-  p.metric_spec = vm.count("metric") ? vm["metric"].as<std::string>() : "isotropic";
-  p.metric = parse_constant_metric("metric", p.metric_spec, p.dimension);
-  for(const std::string& s : repeated_option(vm, "seed")) p.seeds.push_back(parse_point("seed", s, p.dimension));
-  for(const std::string& s : repeated_option(vm, "probe")) p.probes.push_back(parse_point("probe", s, p.dimension));
-  p.solver = read_solver_settings(vm, p.dimension);
-  return p;
-}
-
-void print_result(const Json& s, const std::string& dir)
-{
-  const auto& st = s["solver"];
-  std::cout << "distance: " << s["grid"]["nodes"] << " nodes, stencil " << st["stencil"].get<std::string>()
-            << ", " << st["iterations"] << " iterations, " << st["reached_nodes"] << " reached, "
-            << st["seconds"].get<double>() << " s" << (st["converged"].get<bool>() ? "" : " (NOT converged)") << "\n";
-  for(const auto& q : s["probes"])
-    std::cout << "probe " << q["at"].dump() << ": distance " << q["distance"].dump()
-              << (q.contains("exact") ? ", exact " + q["exact"].dump() : "") << "\n";
-  for(const auto& f : s["files"]) std::cout << "wrote " << join_path(dir, f.get<std::string>()) << "\n";
-}
-
 } // namespace
 
 int run_distance(const Invocation& in)
@@ -139,13 +104,7 @@ int run_distance(const Invocation& in)
   }
   if(!vm["plane"].as<bool>())
     throw Usage_error("missing domain: give --plane, --surface NAME, --implicit NAME, --volume FILE or --mesh FILE");
-  const Plane_problem p = read_plane_problem(vm);
-  Output_target out;
-  out.directory = required_option(vm, "out", "give the output directory, for instance --out result");
-  out.command_line = in.command_line;
-  const Json summary = run_plane_problem(p, out);
-  print_result(summary, out.directory);
-  return 0;
+  return run_plane_subcommand(vm, in);
 }
 
 } // namespace ag_cli

@@ -145,6 +145,21 @@ std::vector<bool> parse_periodic_axes(const std::string& option, const std::stri
   return periodic;
 }
 
+Metric_text split_metric_text(const std::string& text)
+{
+  Metric_text m;
+  const std::size_t colon = text.find(':');
+  m.type = text.substr(0, colon);
+  if(colon == std::string::npos) return m;
+  std::stringstream items(text.substr(colon + 1));
+  std::string item;
+  while(std::getline(items, item, ',')) {
+    const std::size_t eq = item.find('=');
+    m.settings.emplace_back(item.substr(0, eq), eq == std::string::npos ? "" : item.substr(eq + 1));
+  }
+  return m;
+}
+
 Matrix parse_constant_metric(const std::string& option, const std::string& text, int dimension)
 {
   Matrix m(dimension, std::vector<double>(dimension, 0.0));

@@ -11,10 +11,21 @@
 #define AG_CLI_PARSE_ARGUMENTS_H
 
 #include <array>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ag_cli {
+
+/// A point as the messages print it ("1.5,-2"): the inverse of parse_point().
+template <class Point>
+std::string point_text(const Point& p)
+{
+  std::ostringstream s;
+  for(std::size_t i = 0; i < p.size(); ++i) s << (i ? "," : "") << p[i];
+  return s.str();
+}
 
 /// A symmetric d x d matrix, row-major, d = 2 or 3.
 typedef std::vector<std::vector<double>> Matrix;
@@ -34,12 +45,32 @@ std::vector<int> parse_grid_sizes(const std::string& option, const std::string& 
 /// A point of `dimension` comma-separated coordinates.
 std::vector<double> parse_point(const std::string& option, const std::string& text, int dimension);
 
+/// A point of `N` comma-separated coordinates, as an array.
+template <std::size_t N>
+std::array<double, N> parse_point_array(const std::string& option, const std::string& text)
+{
+  const std::vector<double> v = parse_point(option, text, int(N));
+  std::array<double, N> p;
+  for(std::size_t i = 0; i < N; ++i) p[i] = v[i];
+  return p;
+}
+
 /// The extent: "a,b" (every axis) or "x0,x1,y0,y1[,z0,z1]", each interval with x0 < x1.
 std::vector<std::array<double, 2>> parse_extent(const std::string& option, const std::string& text,
                                                 int dimension);
 
 /// The periodic axes: "none" or letters among "x", "y", "z" (for instance "xy").
 std::vector<bool> parse_periodic_axes(const std::string& option, const std::string& text, int dimension);
+
+/// A metric of a surface, "TYPE[:key=value,...]", split: its type and its settings (key, value) in
+/// order (a setting without '=' has an empty value). Each domain checks the names.
+struct Metric_text
+{
+  std::string type;
+  std::vector<std::pair<std::string, std::string>> settings;
+};
+
+Metric_text split_metric_text(const std::string& text);
 
 /*!
 A constant metric: "isotropic" (the identity), or "constant[:m11=..,m12=..,m22=..]" in 2D and

@@ -7,17 +7,18 @@
 // section 5.1) on a parametric surface, with the signature of every cluster (section 5.2), which
 // `match` compares between shapes.
 
+#include "commands/segment_command.h"
+
 #include "commands/cli_error.h"
 #include "commands/commands.h"
-#include "commands/segment_command.h"
 #include "commands/common_options.h"
-#include "commands/mesh_command.h"
 #include "commands/parse_arguments.h"
-#include "run/solver_output.h"
+#include "domains/mesh_problem.h"
 #include "domains/surface_model.h"
-#include "render/surface_picture.h"
 #include "domains/surface_problem.h"
 #include "domains/surface_support.h"
+#include "render/surface_picture.h"
+#include "run/solver_output.h"
 
 #include <CGAL/Anisotropic_geodesic/Discretization/Parameter_grid.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
@@ -110,28 +111,16 @@ Solver_settings read_segment_solver(const po::variables_map& vm)
   return s;
 }
 
-std::optional<std::string> text_option(const po::variables_map& vm, const char* name)
-{
-  if(!vm.count(name)) return std::nullopt;
-  return vm[name].as<std::string>();
-}
-
 Segment_problem read_segment_problem(const po::variables_map& vm)
 {
   const std::string spec = required_option(
     vm, "surface", "segmentation runs on a parametric surface or a mesh, for instance --surface torus:2,1 or --mesh FILE");
   Segment_problem p(make_surface("surface", spec));
   p.surface_spec = spec;
-  if(vm.count("grid")) {
-    const std::vector<int> n = parse_grid_sizes("grid", vm["grid"].as<std::string>());
-    if(n.size() != 2)
-      throw Usage_error(bad_argument("grid", vm["grid"].as<std::string>(), "a surface takes a 2D grid NUxNV"));
-    p.grid = {n[0], n[1]};
-  }
+  p.grid = read_surface_grid(vm);
   for(const char* o : {"mesh", "subdivide", "view", "up"})
     if(vm.count(o)) throw Usage_error(std::string("--") + o + " applies to --mesh only");
-  p.metric = parse_surface_metric(vm.count("metric") ? vm["metric"].as<std::string>() : "difference",
-                                  text_option(vm, "delta"), text_option(vm, "delta-relative"));
+  p.metric = read_surface_metric(vm, "difference");
   if(p.metric.type == "isotropic")
     throw Usage_error(bad_argument("metric", p.metric.text, "segmentation takes difference or curvature: the seeds "
                                                             "are ordered by curvature"));
@@ -146,8 +135,7 @@ Mesh_segment_problem read_mesh_segment_problem(const po::variables_map& vm)
   Mesh_segment_problem p;
   p.mesh = read_mesh_problem(vm);
   // The default metric of a segmentation is MDC (read_mesh_problem's is MC).
-  p.mesh.metric = parse_mesh_metric(vm.count("metric") ? vm["metric"].as<std::string>() : "difference",
-                                    text_option(vm, "delta"), text_option(vm, "delta-relative"));
+  p.mesh.metric = read_mesh_metric(vm, "difference");
   if(p.mesh.metric.type == "isotropic")
     throw Usage_error(bad_argument("metric", p.mesh.metric.text, "segmentation takes difference or curvature: the "
                                                                  "seeds are ordered by curvature"));
@@ -257,24 +245,16 @@ Json segment_surface(const Segment_problem& p, const Output_target& out)
   const std::vector<double> areas = AG::parametric_node_areas(p.surface, grid);
   Json levels = Json::array(), segments = Json::array();
   std::vector<Surface_panel> panels;
-  for(int level = 0; level < clusters.number_of_levels(); ++level) {
-    const auto signatures = AG::shape_cluster_signatures(clusters, level, AG::make_difference_curvature_map(mdc),
-                                                         CGAL::make_property_map(areas));
-    const auto& cs = clusters.clusters(level);
-    Json adjacency = Json::array();
-    for(const auto& ab : clusters.adjacency(level)) adjacency.push_back({ab.first, ab.second});
-    levels.push_back({{"level", level}, {"clusters", cs.size()}, {"adjacency", adjacency}});
-    Surface_panel panel = surface_label_panel(p.surface, grid, clusters.labels(level));
-    for(std::size_t c = 0; c < cs.size(); ++c) {
-      const auto x = grid.coordinates(cs[c].seed);
-      const std::array<double, 2> uv{{x[0], x[1]}};
-      const Eigen::Vector3d q = point_of(p.surface, uv[0], uv[1]);
-      panel.marks.push_back(Vec3{q[0], q[1], q[2]});
-      segments.push_back(segment_json(level, cs[c], at_json(p.surface, uv), signatures[c]));
-    }
-    panel.title = level_title(out.title, level, cs.size());
-    panels.push_back(std::move(panel));
-  }
+  describe_levels(
+      clusters, AG::make_difference_curvature_map(mdc), CGAL::make_property_map(areas), out.title,
+      [&](int level) { return surface_label_panel(p.surface, grid, clusters.labels(level)); },
+      [&](Surface_grid::Node_index n) {
+        const auto x = grid.coordinates(n);
+        const std::array<double, 2> uv{{x[0], x[1]}};
+        const Eigen::Vector3d q = point_of(p.surface, uv[0], uv[1]);
+        return std::make_pair(at_json(p.surface, uv), Vec3{q[0], q[1], q[2]});
+      },
+      levels, segments, panels);
 
   Json files = {"summary.json", "segments.ply"};
   {
@@ -313,93 +293,6 @@ Json segment_surface(const Segment_problem& p, const Output_target& out)
                                 std::move(segments), std::move(files), t1, out);
 }
 
-namespace {
-
-std::string format3(double v)
-{
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
-
-Demo_case segment_case(const std::string& name, const std::string& group, const std::string& spec,
-                       std::array<int, 2> grid, int levels, const Solver_settings& common)
-{
-  Segment_problem p(make_surface("surface", spec));
-  p.surface_spec = spec;
-  p.grid = grid;
-  // delta relative to the size, so that the scaled copy gets the same normalised differences.
-  p.metric = parse_surface_metric("difference", std::nullopt, std::string("0.5"));
-  p.options.number_of_levels = levels;
-  p.solver.threads = common.threads;
-  p.solver.verbose = common.verbose;
-  auto caption = [](const Json& s) {
-    std::string c;
-    for(const auto& l : s["segmentation"]["per_level"])
-      c += (c.empty() ? "" : ", ") + std::to_string(l["clusters"].get<int>()) + " clusters at level " +
-           std::to_string(l["level"].get<int>());
-    return c + " (" + std::to_string(s["segmentation"]["statistics"]["solves"].get<int>()) + " solves, " +
-           format3(s["timings"]["segment_seconds"].get<double>()) + " s)";
-  };
-  return {name, group, [p](const Output_target& out) { return segment_surface(p, out); }, caption};
-}
-
-} // namespace
-
-std::vector<Demo_case> segment_demo_cases(const Solver_settings& common)
-{
-  const std::string seg = "Shape clusters (MDC): seeds in increasing g1 g2, waves to epsilon, generalised Voronoi "
-                          "labels (paper Fig. 3, 6, 8)";
-  const std::string sig = "Signatures and matching: the torus, its copy scaled by two, the face (paper Fig. 7)";
-  std::vector<Demo_case> cases;
-  cases.push_back(segment_case("segment_compound_cylinder", seg, "compound-cylinder:1,2,4", {80, 121}, 2, common));
-  cases.push_back(segment_case("segment_face", seg, "face", {100, 100}, 2, common));
-  cases.push_back(segment_case("segment_torus", sig, "torus:2,1", {128, 64}, 1, common));
-  cases.push_back(segment_case("segment_torus_scaled", sig, "torus:4,2", {128, 64}, 1, common));
-  // The native mesh domain (paper Fig. 6 segments the cactus through a geometry image): CGAL's
-  // cactus, Loop-subdivided once (2.5k vertices), MDC over the 1-ring, one level.
-  const std::string cactus = find_data("meshes/cactus.off");
-  if(cactus.empty()) {
-    std::cout << "demo: segment_cactus skipped: data/cache/meshes/cactus.off is missing; run scripts/fetch_data.sh\n";
-  } else {
-    Mesh_segment_problem p;
-    p.mesh.file = cactus;
-    p.mesh.subdivisions = 1;
-    p.mesh.metric = parse_mesh_metric("difference", std::nullopt, std::nullopt);
-    p.mesh.up_axis = 1;
-    p.mesh.azimuth = 0;
-    p.mesh.elevation = 10;
-    p.mesh.solver.threads = common.threads;
-    p.mesh.solver.verbose = common.verbose;
-    auto caption = [](const Json& s) {
-      return std::to_string(s["segmentation"]["per_level"][0]["clusters"].get<int>()) + " clusters on " +
-             std::to_string(s["domain"]["vertices"].get<int>()) + " vertices (" +
-             std::to_string(s["segmentation"]["statistics"]["solves"].get<int>()) + " solves, " +
-             format3(s["timings"]["segment_seconds"].get<double>()) + " s)";
-    };
-    cases.push_back({"segment_cactus", seg, [p](const Output_target& out) { return segment_mesh(p, out); }, caption});
-  }
-  Demo_case m;
-  m.name = "match";
-  m.group = sig;
-  m.run = [](const Output_target& out) {
-    // The segment cases ran into folders beside this one.
-    const std::string parent = std::filesystem::path(out.directory).parent_path().string();
-    return match_shapes(parent + "/segment_torus", {parent + "/segment_torus_scaled", parent + "/segment_face"}, 0,
-                        "cluster signatures (level 0)", out);
-  };
-  m.caption = [](const Json& s) {
-    std::string c;
-    for(const auto& x : s["matches"])
-      c += (c.empty() ? "torus:2,1 vs " : "; vs ") + x["b_name"].get<std::string>() + ": similarity " +
-           format3(x["similarity"].get<double>());
-    return c;
-  };
-  cases.push_back(m);
-  return cases;
-}
-
 int run_segment(const Invocation& in)
 {
   const po::variables_map vm = parse_options(in.args, segment_options());
@@ -420,9 +313,7 @@ int run_segment(const Invocation& in)
               << "  anisotropic_geodesic segment --mesh data/cache/meshes/cactus.off --subdivide 2 --out out_seg_mesh\n";
     return 0;
   }
-  Output_target out;
-  out.directory = required_option(vm, "out", "give the output directory, for instance --out result");
-  out.command_line = in.command_line;
+  Output_target out = read_output_target(vm, in);
   if(vm.count("title")) out.title = vm["title"].as<std::string>();
   Json s;
   std::string what, metric;

@@ -8,13 +8,12 @@
 #ifndef AG_CLI_SEGMENT_COMMAND_H
 #define AG_CLI_SEGMENT_COMMAND_H
 
-#include "commands/demo_case.h"
 #include "domains/mesh_problem.h"
-#include "output/output.h"
-#include "domains/plane_problem.h"
 #include "domains/surface_model.h"
-#include "render/surface_picture.h"
 #include "domains/surface_problem.h"
+#include "output/output.h"
+#include "render/surface_picture.h"
+#include "run/settings.h"
 
 #include <CGAL/Anisotropic_geodesic/Segmentation/segment_into_shape_clusters.h>
 #include <CGAL/Anisotropic_geodesic/Signature/shape_cluster_signature.h>
@@ -22,6 +21,7 @@
 #include <array>
 #include <chrono>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ag_cli {
@@ -82,6 +82,39 @@ Json segment_json(int level, const Cluster& c, Json seed, const CGAL::Anisotropi
             {"mean", {sg.mean[0], sg.mean[1], sg.mean[2], sg.mean[3]}}}}};
 }
 
+/// The caption of a level's panel.
+std::string level_title(const std::string& title, int level, std::size_t clusters);
+
+/*!
+The records and pictures of every level of `clusters`, for segment_surface() and segment_mesh():
+`levels` gets each level's cluster count and adjacency, `segments` the segment_json() of each
+cluster (its signature from the difference-curvature map `differences` and the node areas
+`areas`), `panels` one panel per level, `level_panel(level)` (the surface with the level's
+labels) with the seeds marked and a caption from `title`. `seed(node)` is the record of a seed
+node and its point on the panel.
+*/
+template <class Clusters, class Differences, class Areas, class Level_panel, class Seed>
+void describe_levels(const Clusters& clusters, const Differences& differences, const Areas& areas,
+                     const std::string& title, Level_panel level_panel, Seed seed, Json& levels, Json& segments,
+                     std::vector<Surface_panel>& panels)
+{
+  for(int level = 0; level < clusters.number_of_levels(); ++level) {
+    const auto signatures = CGAL::Anisotropic_geodesic::shape_cluster_signatures(clusters, level, differences, areas);
+    const auto& cs = clusters.clusters(level);
+    Json adjacency = Json::array();
+    for(const auto& ab : clusters.adjacency(level)) adjacency.push_back({ab.first, ab.second});
+    levels.push_back({{"level", level}, {"clusters", cs.size()}, {"adjacency", adjacency}});
+    Surface_panel panel = level_panel(level);
+    for(std::size_t c = 0; c < cs.size(); ++c) {
+      std::pair<Json, Vec3> s = seed(cs[c].seed);
+      panel.marks.push_back(s.second);
+      segments.push_back(segment_json(level, cs[c], std::move(s.first), signatures[c]));
+    }
+    panel.title = level_title(title, level, cs.size());
+    panels.push_back(std::move(panel));
+  }
+}
+
 /// The `segmentation` entry of summary.json (levels, radii, seed order, statistics, `per_level`).
 Json segmentation_json(int levels, const CGAL::Anisotropic_geodesic::Shape_cluster_options<double>& options,
                        const std::string& key_name, const std::string& mode,
@@ -98,9 +131,6 @@ Json finish_segment_summary(Json j, const std::vector<Surface_panel>& panels, Vi
                             double segment_seconds, Json segments, Json files,
                             std::chrono::steady_clock::time_point output_start, const Output_target& out);
 
-/// The caption of a level's panel.
-std::string level_title(const std::string& title, int level, std::size_t clusters);
-
 /*!
 Matches the clusters (at `level`, -1: each shape's finest) of the segmented shape `a` with those
 of every shape of `bs` (output folders of `segment`, or their summary.json), and writes
@@ -109,15 +139,6 @@ option and the folder for a missing or malformed summary.
 */
 Json match_shapes(const std::string& a, const std::vector<std::string>& bs, int level, const std::string& title,
                   const Output_target& out);
-
-/*!
-The demo's segmentation gallery and matching figure: `segment_compound_cylinder` and
-`segment_face` (MDC, two levels, paper Fig. 3 and 8), `segment_torus` and `segment_torus_scaled`
-(the torus and its copy scaled by two), and `match` (the two tori and the face, paper Fig. 7),
-which reads the folders of the segment cases beside its own. `common` carries --threads and
---verbose.
-*/
-std::vector<Demo_case> segment_demo_cases(const Solver_settings& common);
 
 } // namespace ag_cli
 

@@ -4,14 +4,17 @@
 // Author(s): The Anisotropic_geodesic developers
 
 // `distance` and `path` on an implicit surface (`--implicit NAME[:k=v,...]`) or on the iso-surface
-// of a volume image (`--volume FILE --iso VALUE`): the problem as read from the command line, and
-// its run on the narrow band of a bounding grid (method notes, sections 3 and 6).
+// of a volume image (`--volume FILE --iso VALUE`): the problem as read from the command line
+// (implicit_options.cpp), and its run on the narrow band of a bounding grid (method notes,
+// sections 3 and 6) through the pipeline with the band's adapter (band_adapter.h).
 
 #ifndef AG_CLI_IMPLICIT_PROBLEM_H
 #define AG_CLI_IMPLICIT_PROBLEM_H
 
+#include "commands/commands.h"
+#include "commands/common_options.h"
 #include "output/output.h"
-#include "domains/plane_problem.h"
+#include "run/settings.h"
 
 #include <array>
 #include <optional>
@@ -76,6 +79,19 @@ Json run_implicit_problem(const Implicit_problem& p, const Output_target& out, c
 
 /// The help text of `--implicit` and `--volume`.
 std::string implicit_help();
+
+/// run_implicit_problem() on `--volume` (volume_problem.cpp).
+Json run_volume_problem(const Implicit_problem& p, const Output_target& out, const std::string& subcommand);
+
+/// Whether `vm` names an implicit domain (`--implicit` or `--volume`).
+bool has_implicit_domain(const po::variables_map& vm);
+
+/// The problem of `distance` or `path` on `--implicit` or `--volume`.
+Implicit_problem read_implicit_problem(const po::variables_map& vm);
+
+/// `distance` or `path` (`subcommand`) on `--implicit` / `--volume`, parsed into `vm`: the run into
+/// --out and a few lines on stdout.
+int run_implicit_subcommand(const po::variables_map& vm, const Invocation& in, const std::string& subcommand);
 
 } // namespace ag_cli
 

@@ -8,11 +8,12 @@
 
 #include "commands/cli_error.h"
 #include "commands/parse_arguments.h"
-#include "run/solver_output.h"
 #include "render/surface_picture.h"
+#include "run/pipeline.h"
+#include "run/solve.h"
+#include "run/solver_output.h"
 
 #include <CGAL/Anisotropic_geodesic/IO/write_ply.h>
-#include <CGAL/Anisotropic_geodesic/IO/write_vtk_polyline.h>
 #include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path_on_mesh.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 
@@ -44,8 +45,6 @@ typedef AG::Mesh_difference_curvature_tensor_metric<Domain> MDC_metric;
 
 namespace {
 
-Json vec3_json(const std::array<double, 3>& v) { return Json::array({v[0], v[1], v[2]}); }
-Json vec3_json(const P3& v) { return Json::array({v[0], v[1], v[2]}); }
 P3 to_p3(const std::array<double, 3>& v) { return P3(v[0], v[1], v[2]); }
 
 std::string mesh_error(const std::string& file, const std::string& problem)
@@ -54,71 +53,6 @@ std::string mesh_error(const std::string& file, const std::string& problem)
 }
 
 } // namespace
-
-// ---------------------------------------------------------------- parsing
-
-Mesh_point_spec parse_mesh_point(const std::string& option, const std::string& text)
-{
-  Mesh_point_spec p;
-  p.text = text;
-  if(text.rfind("v:", 0) == 0) {
-    const std::string index = text.substr(2);
-    if(index.empty() || index.size() > 12 || index.find_first_not_of("0123456789") != std::string::npos)
-      throw Usage_error(bad_argument(option, text, "a vertex is v:I, I a vertex index (0, 1, 2, ...)"));
-    p.vertex = std::size_t(std::stoull(index));
-    return p;
-  }
-  const std::vector<double> x = parse_point(option, text, 3);
-  p.point = {x[0], x[1], x[2]};
-  return p;
-}
-
-Mesh_metric_spec parse_mesh_metric(const std::string& metric, const std::optional<std::string>& delta,
-                                   const std::optional<std::string>& delta_relative)
-{
-  Mesh_metric_spec m;
-  m.text = metric;
-  const std::size_t colon = metric.find(':');
-  m.type = metric.substr(0, colon);
-  if(m.type != "isotropic" && m.type != "curvature" && m.type != "difference")
-    throw Usage_error(bad_argument("metric", metric, "a mesh takes the metric isotropic, curvature[:p=..,rings=..,radius=..] "
-                                                     "or difference[:p=..,rings=..,radius=..,delta_dc=..,mode=..]"));
-  if(colon != std::string::npos) {
-    std::stringstream items(metric.substr(colon + 1));
-    std::string item;
-    while(std::getline(items, item, ',')) {
-      const std::size_t eq = item.find('=');
-      const std::string key = item.substr(0, eq), value = eq == std::string::npos ? "" : item.substr(eq + 1);
-      const bool curved = m.type != "isotropic";
-      if(key == "p" && curved) {
-        m.exponent = parse_number("metric", value);
-      } else if(key == "rings" && curved) {
-        m.rings = parse_count("metric", value);
-        if(m.rings < 1) throw Usage_error(bad_argument("metric", metric, "rings must be at least 1"));
-      } else if(key == "radius" && curved) {
-        m.radius = parse_number("metric", value);
-        if(!(m.radius >= 0)) throw Usage_error(bad_argument("metric", metric, "radius must be >= 0"));
-      } else if(key == "delta_dc" && m.type == "difference") {
-        m.delta_dc = parse_number("metric", value);
-        if(!(m.delta_dc > 0)) throw Usage_error(bad_argument("metric", metric, "delta_dc must be positive"));
-      } else if(key == "mode" && m.type == "difference") {
-        if(value != "normalised" && value != "paper")
-          throw Usage_error(bad_argument("metric", metric, "mode is normalised or paper"));
-        m.mode = value;
-      } else {
-        throw Usage_error(bad_argument("metric", metric, "unknown setting '" + key + "' (curvature: p, rings, radius; "
-                                                         "difference: also delta_dc, mode)"));
-      }
-    }
-  }
-  if(delta && delta_relative) throw Usage_error("--delta and --delta-relative exclude each other: give one");
-  if(delta) m.delta = parse_number("delta", *delta);
-  if(delta_relative) m.delta_relative = parse_number("delta-relative", *delta_relative);
-  if(m.delta && !(*m.delta > 0)) throw Usage_error(bad_argument("delta", *delta, "must be positive"));
-  if(!(m.delta_relative > 0)) throw Usage_error(bad_argument("delta-relative", *delta_relative, "must be positive"));
-  if(!(m.exponent > 0)) throw Usage_error(bad_argument("metric", metric, "p must be positive"));
-  return m;
-}
 
 // ---------------------------------------------------------------- the mesh
 
@@ -228,25 +162,9 @@ Mesh_location Loaded_mesh::locate(const std::string& option, const Mesh_point_sp
   return loc;
 }
 
-// ---------------------------------------------------------------- solve
+// ---------------------------------------------------------------- the adapter
 
 namespace {
-
-struct Traced_path
-{
-  std::vector<P3> points;
-  AG::Path_result<double> result;
-};
-
-struct Solved
-{
-  std::unique_ptr<Field> field;
-  std::vector<Traced_path> paths;
-  Json metric;
-  AG::Fim_options<double> options;
-  double seconds = 0;        // metric preparation and solve
-  double path_seconds = 0;
-};
 
 // The curvatures of one jet-fitting neighbourhood, computed once for all metrics that use it.
 class Curvature_cache
@@ -272,79 +190,6 @@ private:
   std::map<std::pair<int, double>, std::vector<AG::Mesh_principal_curvatures<double>>> cache_;
 };
 
-template <class Metric>
-Solved solve_with(const Domain& d, const Metric& metric, const std::vector<Mesh_location>& seeds,
-                  const std::vector<Mesh_location>& targets, const Mesh_problem& p, Json info,
-                  std::chrono::steady_clock::time_point t0)
-{
-  typedef AG::Fast_iterative_method<Domain, Metric, CGAL::Parallel_if_available_tag> Solver;
-  Solver solver(d, metric);
-  std::vector<P3> sources;
-  for(std::size_t i = 0; i < seeds.size(); ++i) {
-    // A point source at a vertex is that vertex's source, or with --init-radius the centre of the
-    // initialised ball, as for any other point.
-    sources.push_back(seeds[i].is_vertex ? d.coordinates(d.node(vertex_of(seeds[i].nearest_vertex)))
-                                         : to_p3(seeds[i].point));
-    solver.add_source(sources.back(), int(i));
-  }
-  Solved s;
-  s.options = make_options(p.solver);
-  s.field = std::make_unique<Field>(solver.solve(s.options));
-  s.seconds = seconds_since(t0);
-  s.metric = std::move(info);
-  const auto t1 = std::chrono::steady_clock::now();
-  const auto direction = p.path_direction == "steepest" ? AG::Path_direction::STEEPEST_DESCENT
-                                                        : AG::Path_direction::CHARACTERISTIC;
-  for(const Mesh_location& t : targets) {
-    Traced_path tp;
-    const P3 start = t.is_vertex ? d.coordinates(d.node(vertex_of(t.nearest_vertex))) : to_p3(t.point);
-    tp.result = AG::trace_anisotropic_geodesic_path_on_mesh(*s.field, metric, sources, start,
-                                                            std::back_inserter(tp.points),
-                                                            CGAL::parameters::algorithm(direction));
-    s.paths.push_back(std::move(tp));
-  }
-  s.path_seconds = seconds_since(t1);
-  return s;
-}
-
-Solved solve(const Loaded_mesh& lm, Curvature_cache& cache, const Mesh_metric_spec& m,
-             const std::vector<Mesh_location>& seeds, const std::vector<Mesh_location>& targets,
-             const Mesh_problem& p)
-{
-  const Domain& d = lm.impl().domain;
-  const auto t0 = std::chrono::steady_clock::now();
-  Json info = {{"type", m.type}, {"spec", m.text}};
-  if(m.type == "isotropic") {
-    info["tensor"] = "identity (geodesic distance on the mesh)";
-    return solve_with(d, Iso_metric(), seeds, targets, p, info, t0);
-  }
-  const double delta = effective_delta(m, lm.bounding_box_diagonal());
-  info["tensor"] = m.type == "curvature"
-                     ? "M3 = s(k1) d1 d1^T + s(k2) d2 d2^T + max(s1, s2) n n^T, s = 1/(delta + |k|)^p "
-                       "(MC; curvatures from Monge jet fitting)"
-                     : "MDC3 = (delta_DC I + C)^-1 on the tangent plane, C = 2 <A_i, A_j> of the least-squares "
-                       "derivatives of the transported MC tensor over the 1-ring";
-  info["delta"] = delta;
-  info["delta_given"] = m.delta ? Json{{"absolute", *m.delta}}
-                                : Json{{"relative", m.delta_relative},
-                                       {"bounding_box_diagonal", lm.bounding_box_diagonal()}};
-  info["exponent"] = m.exponent;
-  info["jet_fitting"] = m.radius > 0 ? Json{{"radius", m.radius}} : Json{{"rings", m.rings}};
-  if(m.type == "difference") {
-    info["delta_dc"] = m.delta_dc;
-    info["mode"] = m.mode;
-    const MDC_metric mdc(d, cache.get(m.rings, m.radius), delta, m.delta_dc,
-                         m.mode == "paper" ? AG::Difference_curvature_mode::paper_literal
-                                           : AG::Difference_curvature_mode::normalised,
-                         m.exponent);
-    return solve_with(d, mdc, seeds, targets, p, info, t0);
-  }
-  const MC_metric mc(cache.get(m.rings, m.radius), delta, m.exponent);
-  return solve_with(d, mc, seeds, targets, p, info, t0);
-}
-
-// ---------------------------------------------------------------- output
-
 Json location_json(const Mesh_location& l, const Mesh_point_spec& spec)
 {
   Json j;
@@ -362,79 +207,235 @@ Json location_json(const Mesh_location& l, const Mesh_point_spec& spec)
   return j;
 }
 
-double field_at(const Domain& d, const Field& f, const Mesh_location& l)
-{
-  if(l.is_vertex) return f.value(d.node(vertex_of(l.nearest_vertex)));
-  return f.value_at(to_p3(l.point));
-}
-
-int label_at(const Domain& d, const Field& f, const Mesh_location& l)
-{
-  return int(f.label(d.node(vertex_of(l.nearest_vertex))));
-}
-
-double polyline_length(const std::vector<P3>& pts)
+double polyline_length(const std::vector<Vec3>& pts)
 {
   double s = 0;
-  for(std::size_t i = 1; i < pts.size(); ++i) s += (pts[i] - pts[i - 1]).norm();
+  for(std::size_t i = 1; i < pts.size(); ++i) s += (to_p3(pts[i]) - to_p3(pts[i - 1])).norm();
   return s;
 }
 
-Json path_json(const Traced_path& tp, const Json& target, bool with_points)
+// A triangle mesh in the run pipeline (run/pipeline.h): the mesh's vertices, the isotropic, MC
+// and MDC metrics from jet-fitted curvatures, paths traced face to face.
+class Mesh_adapter
 {
-  Json j = target;
-  j["reached"] = tp.result.reached;
-  if(!tp.result.reached) j["reason"] = tp.result.reason;
-  j["source"] = tp.result.source_index;
-  j["g_target"] = tp.result.g_target;
-  j["ag_length"] = tp.result.ag_length;
-  j["length_3d"] = polyline_length(tp.points);
-  j["steps"] = tp.result.number_of_steps;
-  j["discrete_steps"] = tp.result.number_of_discrete_steps;
-  if(with_points) {
-    Json pts = Json::array();
-    for(const P3& q : tp.points) pts.push_back(vec3_json(q));
-    j["points"] = pts;
-  }
-  return j;
-}
+public:
+  typedef ag_cli::Field Field;
+  typedef Mesh_metric_spec Metric_spec;
+  static constexpr bool traces_paths = true;
 
-Json probes_json(const Domain& d, const Field& f, const Mesh_problem& p, const std::vector<Mesh_location>& probes)
-{
-  Json out = Json::array();
-  for(std::size_t i = 0; i < probes.size(); ++i) {
-    Json j = location_json(probes[i], p.probes[i]);
-    j["distance"] = null_if_not_finite(field_at(d, f, probes[i]));
-    j["label"] = label_at(d, f, probes[i]);
-    out.push_back(j);
+  explicit Mesh_adapter(const Mesh_problem& p)
+    : p_(p), start_(std::chrono::steady_clock::now()), lm_(p.file, p.subdivisions), d_(lm_.impl().domain),
+      load_seconds_(seconds_since(start_)), cache_(d_)
+  {
+    for(const auto& q : p.seeds) seeds_.push_back(lm_.locate("seed", q));
+    for(const auto& q : p.probes) probes_.push_back(lm_.locate("probe", q));
+    for(const auto& q : p.targets) targets_.push_back(lm_.locate("target", q));
   }
-  return out;
-}
 
-Surface_panel mesh_panel(const Mesh_problem& p, const Domain& d, const Solved& s,
-                         const std::vector<Mesh_location>& seeds, const std::vector<Mesh_location>& targets)
-{
-  const Cli_mesh& m = d.mesh();
-  Surface_panel panel = mesh_panel_geometry(m, p.up_axis);
-  panel.value.reserve(m.number_of_vertices());
-  for(auto v : m.vertices()) panel.value.push_back(s.field->value(d.node(v)));
-  for(const auto& l : seeds) panel.marks.push_back(view_point(to_p3(l.point), p.up_axis));
-  for(const auto& l : targets) panel.marks.push_back(view_point(to_p3(l.point), p.up_axis));
-  for(const auto& tp : s.paths) {
-    std::vector<Vec3> line;
-    for(const P3& q : tp.points) line.push_back(view_point(q, p.up_axis));
-    panel.paths.push_back(line);
+  const Metric_spec& metric() const { return p_.metric; }
+  const std::vector<Metric_spec>& compare() const { return p_.compare; }
+
+  Solution<Field> solve(const Metric_spec& m)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    Json info = {{"type", m.type}, {"spec", m.text}};
+    if(m.type == "isotropic") {
+      info["tensor"] = "identity (geodesic distance on the mesh)";
+      return solve_with(Iso_metric(), info, t0);
+    }
+    const double delta = effective_delta(m, lm_.bounding_box_diagonal());
+    info["tensor"] = m.type == "curvature"
+                       ? "M3 = s(k1) d1 d1^T + s(k2) d2 d2^T + max(s1, s2) n n^T, s = 1/(delta + |k|)^p "
+                         "(MC; curvatures from Monge jet fitting)"
+                       : "MDC3 = (delta_DC I + C)^-1 on the tangent plane, C = 2 <A_i, A_j> of the least-squares "
+                         "derivatives of the transported MC tensor over the 1-ring";
+    info["delta"] = delta;
+    info["delta_given"] = m.delta ? Json{{"absolute", *m.delta}}
+                                  : Json{{"relative", m.delta_relative},
+                                         {"bounding_box_diagonal", lm_.bounding_box_diagonal()}};
+    info["exponent"] = m.exponent;
+    info["jet_fitting"] = m.radius > 0 ? Json{{"radius", m.radius}} : Json{{"rings", m.rings}};
+    if(m.type == "difference") {
+      info["delta_dc"] = m.delta_dc;
+      info["mode"] = m.mode;
+      const MDC_metric mdc(d_, cache_.get(m.rings, m.radius), delta, m.delta_dc,
+                           m.mode == "paper" ? AG::Difference_curvature_mode::paper_literal
+                                             : AG::Difference_curvature_mode::normalised,
+                           m.exponent);
+      return solve_with(mdc, info, t0);
+    }
+    const MC_metric mc(cache_.get(m.rings, m.radius), delta, m.exponent);
+    return solve_with(mc, info, t0);
   }
-  return panel;
-}
 
-View mesh_view(const Mesh_problem& p)
-{
-  View v;
-  v.azimuth = p.azimuth;
-  v.elevation = p.elevation;
-  return v;
-}
+  // The mesh with the distance, colour and label of every vertex.
+  void write_field(const Solution<Field>& s, const Output_target& out, const std::string& subcommand, Json& files) const
+  {
+    const Field& field = *s.field;
+    const Cli_mesh& mesh = lm_.mesh();
+    const std::vector<Rgb8> colours = vertex_colours(std::vector<double>(field.values().begin(), field.values().end()));
+    // The field is indexed by node (a Hilbert order); the PLY by vertex.
+    AG::IO::Ply_distance_options po;
+    po.colours.resize(mesh.number_of_vertices());
+    po.labels.resize(mesh.number_of_vertices());
+    std::vector<double> dist(mesh.number_of_vertices());
+    for(auto v : mesh.vertices()) {
+      const auto n = d_.node(v);
+      const Rgb8& c = colours[n];
+      po.colours[std::size_t(v)] = CGAL::IO::Color(c[0], c[1], c[2]);
+      po.labels[std::size_t(v)] = int(field.label(n));
+      dist[std::size_t(v)] = field.value(n);
+    }
+    po.comments = "anisotropic_geodesic " + subcommand + " on " + p_.file + ", metric " + p_.metric.text;
+    AG::IO::write_distance_PLY(join_path(out.directory, "surface.ply"), mesh,
+                               boost::make_function_property_map<Cli_mesh::Vertex_index, double>(
+                                   [&dist](Cli_mesh::Vertex_index v) { return dist[std::size_t(v)]; }),
+                               po);
+    files.push_back("surface.ply");
+  }
+
+  // distance.png, unless the demo shows compare.png only.
+  Json write_pictures(const Solution<Field>& s, const Output_target& out, const std::string&, Json& files) const
+  {
+    if(!pictures_available() || !(p_.single_picture || p_.compare.empty())) return Json::object();
+    Surface_panel q = panel(s);
+    q.title = out.title.empty() ? std::filesystem::path(p_.file).filename().string() + ", metric " + p_.metric.text
+                                : out.title;
+    const Picture_info info = write_surface_png({q}, join_path(out.directory, "distance.png"), view());
+    files.push_back("distance.png");
+    return {{"surface", "distance.png"}, {"isoline_step", info.isoline_step}, {"max_distance", info.max_value}};
+  }
+
+  // The mesh coloured by `s` (vertex i of the mesh is vertex i of the panel), with the seeds, the
+  // targets and the paths, the axis up_axis drawn upwards.
+  Surface_panel panel(const Solution<Field>& s) const
+  {
+    const Cli_mesh& m = d_.mesh();
+    Surface_panel q = mesh_panel_geometry(m, p_.up_axis);
+    q.value.reserve(m.number_of_vertices());
+    for(auto v : m.vertices()) q.value.push_back(s.field->value(d_.node(v)));
+    for(const auto& l : seeds_) q.marks.push_back(view_point(to_p3(l.point), p_.up_axis));
+    for(const auto& l : targets_) q.marks.push_back(view_point(to_p3(l.point), p_.up_axis));
+    for(const Traced_path& tp : s.paths) {
+      std::vector<Vec3> line;
+      for(const Vec3& x : tp.points) line.push_back(view_point(to_p3(x), p_.up_axis));
+      q.paths.push_back(line);
+    }
+    return q;
+  }
+
+  View view() const { return camera_view(p_.azimuth, p_.elevation); }
+
+  void describe(Json& j, const Solution<Field>& s) const
+  {
+    j["domain"] = lm_.domain_json();
+    j["metric"] = s.metric;
+    j["solver"] = s.solver;
+    j["unreached_vertices"] = s.field->statistics().nodes - s.field->statistics().reached_nodes;
+  }
+
+  void add_points(Json& j, const Solution<Field>& s) const
+  {
+    Json seeds = Json::array();
+    for(std::size_t i = 0; i < seeds_.size(); ++i) {
+      Json q = location_json(seeds_[i], p_.seeds[i]);
+      q["label"] = int(i);
+      seeds.push_back(q);
+    }
+    j["seeds"] = seeds;
+    j["probes"] = probes_json(*s.field);
+  }
+
+  Json targets_json(const Solution<Field>& s) const
+  {
+    Json targets = Json::array();
+    for(std::size_t i = 0; i < targets_.size(); ++i) {
+      Json q = location_json(targets_[i], p_.targets[i]);
+      q["distance"] = null_if_not_finite(field_at(*s.field, targets_[i]));
+      targets.push_back(q);
+    }
+    return targets;
+  }
+
+  Json path_start(const Json& target, const Traced_path&) const { return target; }
+  std::optional<std::string> path_direction() const { return p_.path_direction; }
+
+  Json comparison_entry(const Solution<Field>& c) const
+  {
+    return {{"metric", c.metric}, {"solver", c.solver}, {"seconds", c.seconds}, {"probes", probes_json(*c.field)}};
+  }
+
+  void add_pictures(Json& j, const Json& pictures) const { add_surface_pictures(j, pictures); }
+
+  void add_timings(Json& j, const Solution<Field>& s, double output_seconds) const
+  {
+    j["timings"] = {{"load_seconds", load_seconds_},
+                    {"solve_seconds", s.seconds},
+                    {"path_seconds", s.path_seconds},
+                    {"output_seconds", output_seconds}};
+  }
+
+private:
+  // A point source at a vertex is that vertex's source, or with --init-radius the centre of the
+  // initialised ball, as for any other point.
+  P3 source_point(const Mesh_location& l) const
+  {
+    return l.is_vertex ? d_.coordinates(d_.node(vertex_of(l.nearest_vertex))) : to_p3(l.point);
+  }
+
+  template <class Metric>
+  Solution<Field> solve_with(const Metric& metric, Json info, std::chrono::steady_clock::time_point t0) const
+  {
+    typedef AG::Fast_iterative_method<Domain, Metric, CGAL::Parallel_if_available_tag> Solver;
+    Solver solver(d_, metric);
+    std::vector<P3> sources;
+    for(const Mesh_location& l : seeds_) sources.push_back(source_point(l));
+    add_sources(solver, sources);
+    Solution<Field> s = solve_with_settings(solver, p_.solver, std::move(info), "1-ring", t0);
+    const auto t1 = std::chrono::steady_clock::now();
+    const auto direction = p_.path_direction == "steepest" ? AG::Path_direction::STEEPEST_DESCENT
+                                                           : AG::Path_direction::CHARACTERISTIC;
+    for(const Mesh_location& t : targets_) {
+      std::vector<P3> points;
+      const AG::Path_result<double> r = AG::trace_anisotropic_geodesic_path_on_mesh(
+          *s.field, metric, sources, source_point(t), std::back_inserter(points), CGAL::parameters::algorithm(direction));
+      std::vector<Vec3> xyz;
+      for(const P3& q : points) xyz.push_back(Vec3{q[0], q[1], q[2]});
+      const double length = polyline_length(xyz);
+      Traced_path tp = traced_path(r, std::move(xyz), length);
+      tp.discrete_steps = r.number_of_discrete_steps;
+      s.paths.push_back(std::move(tp));
+    }
+    s.path_seconds = seconds_since(t1);
+    return s;
+  }
+
+  double field_at(const Field& f, const Mesh_location& l) const
+  {
+    if(l.is_vertex) return f.value(d_.node(vertex_of(l.nearest_vertex)));
+    return f.value_at(to_p3(l.point));
+  }
+
+  Json probes_json(const Field& f) const
+  {
+    Json out = Json::array();
+    for(std::size_t i = 0; i < probes_.size(); ++i) {
+      Json j = location_json(probes_[i], p_.probes[i]);
+      j["distance"] = null_if_not_finite(field_at(f, probes_[i]));
+      j["label"] = int(f.label(d_.node(vertex_of(probes_[i].nearest_vertex))));
+      out.push_back(j);
+    }
+    return out;
+  }
+
+  const Mesh_problem& p_;
+  const std::chrono::steady_clock::time_point start_;
+  const Loaded_mesh lm_;
+  const Domain& d_;
+  const double load_seconds_;
+  Curvature_cache cache_;
+  std::vector<Mesh_location> seeds_, probes_, targets_;
+};
 
 } // namespace
 
@@ -443,130 +444,8 @@ Json run_mesh_problem(const Mesh_problem& p, const Output_target& out, const std
   if(p.seeds.empty()) throw Usage_error("missing --seed: give at least one seed, a vertex v:I or a point x,y,z");
   if(!p.solver.stencil.empty())
     throw Usage_error(bad_argument("stencil", p.solver.stencil, "a mesh has no stencil choice (the 1-ring of each vertex)"));
-  const auto t0 = std::chrono::steady_clock::now();
-  const Loaded_mesh lm(p.file, p.subdivisions);
-  const double load_seconds = seconds_since(t0);
-  const Domain& d = lm.impl().domain;
-  std::vector<Mesh_location> seeds, probes, targets;
-  for(const auto& q : p.seeds) seeds.push_back(lm.locate("seed", q));
-  for(const auto& q : p.probes) probes.push_back(lm.locate("probe", q));
-  for(const auto& q : p.targets) targets.push_back(lm.locate("target", q));
-  prepare_output_directory(out.directory);
-
-  Curvature_cache cache(d);
-  const Solved s = solve(lm, cache, p.metric, seeds, targets, p);
-  const Field& field = *s.field;
-
-  const auto t1 = std::chrono::steady_clock::now();
-  Json files = {"summary.json", "surface.ply"};
-  std::vector<Rgb8> colours = vertex_colours(std::vector<double>(field.values().begin(), field.values().end()));
-  {
-    // The field is indexed by node (a Hilbert order); the PLY by vertex.
-    AG::IO::Ply_distance_options po;
-    po.colours.resize(lm.mesh().number_of_vertices());
-    po.labels.resize(lm.mesh().number_of_vertices());
-    std::vector<double> dist(lm.mesh().number_of_vertices());
-    for(auto v : lm.mesh().vertices()) {
-      const auto n = d.node(v);
-      const Rgb8& c = colours[n];
-      po.colours[std::size_t(v)] = CGAL::IO::Color(c[0], c[1], c[2]);
-      po.labels[std::size_t(v)] = int(field.label(n));
-      dist[std::size_t(v)] = field.value(n);
-    }
-    po.comments = "anisotropic_geodesic " + subcommand + " on " + p.file + ", metric " + p.metric.text;
-    AG::IO::write_distance_PLY(join_path(out.directory, "surface.ply"), lm.mesh(),
-                               boost::make_function_property_map<Cli_mesh::Vertex_index, double>(
-                                   [&dist](Cli_mesh::Vertex_index v) { return dist[std::size_t(v)]; }),
-                               po);
-  }
-  Json target_json = Json::array();
-  for(std::size_t i = 0; i < targets.size(); ++i) {
-    Json j = location_json(targets[i], p.targets[i]);
-    j["distance"] = null_if_not_finite(field_at(d, field, targets[i]));
-    target_json.push_back(j);
-  }
-  Json paths = Json::array();
-  for(std::size_t i = 0; i < s.paths.size(); ++i) paths.push_back(path_json(s.paths[i], target_json[i], true));
-  if(!s.paths.empty()) {
-    std::vector<std::vector<Point>> lines;
-    for(const auto& tp : s.paths) {
-      std::vector<Point> line;
-      for(const P3& q : tp.points) line.emplace_back(q[0], q[1], q[2]);
-      lines.push_back(line);
-    }
-    AG::IO::write_vtk_polylines(join_path(out.directory, "path.vtp"), lines);
-    files.push_back("path.vtp");
-  }
-  Json pictures = Json::object();
-  if(pictures_available() && (p.single_picture || p.compare.empty())) {
-    Surface_panel panel = mesh_panel(p, d, s, seeds, targets);
-    panel.title = out.title.empty() ? std::filesystem::path(p.file).filename().string() + ", metric " + p.metric.text
-                                    : out.title;
-    const Picture_info info = write_surface_png({panel}, join_path(out.directory, "distance.png"), mesh_view(p));
-    files.push_back("distance.png");
-    pictures = {{"surface", "distance.png"}, {"isoline_step", info.isoline_step}, {"max_distance", info.max_value}};
-  }
-  Json comparison = Json::array();
-  if(!p.compare.empty()) {
-    std::vector<Surface_panel> panels;
-    for(const Mesh_metric_spec& m : p.compare) {
-      // The main metric is solved already: its panel reuses that solve.
-      Solved other;
-      if(m.text != p.metric.text) other = solve(lm, cache, m, seeds, targets, p);
-      const Solved& c = m.text != p.metric.text ? other : s;
-      Json paths_c = Json::array();
-      for(std::size_t i = 0; i < c.paths.size(); ++i) paths_c.push_back(path_json(c.paths[i], target_json[i], false));
-      comparison.push_back({{"metric", c.metric},
-                            {"solver", solver_json(c.field->statistics(), "1-ring", c.options)},
-                            {"seconds", c.seconds},
-                            {"probes", probes_json(d, *c.field, p, probes)},
-                            {"paths", paths_c}});
-      if(pictures_available()) {
-        Surface_panel q = mesh_panel(p, d, c, seeds, targets);
-        q.title = m.text;
-        panels.push_back(std::move(q));
-      }
-    }
-    if(pictures_available()) {
-      write_surface_png(panels, join_path(out.directory, "compare.png"), mesh_view(p));
-      files.push_back("compare.png");
-      pictures["comparison"] = "compare.png";
-    }
-  }
-
-  Json seeds_json = Json::array();
-  for(std::size_t i = 0; i < seeds.size(); ++i) {
-    Json j = location_json(seeds[i], p.seeds[i]);
-    j["label"] = int(i);
-    seeds_json.push_back(j);
-  }
-
-  Json j;
-  j["program"] = {{"name", "anisotropic_geodesic"}, {"subcommand", subcommand}};
-  j["command"] = out.command_line;
-  j["domain"] = lm.domain_json();
-  j["metric"] = s.metric;
-  j["solver"] = solver_json(field.statistics(), "1-ring", s.options);
-  j["unreached_vertices"] = field.statistics().nodes - field.statistics().reached_nodes;
-  j["seeds"] = seeds_json;
-  j["probes"] = probes_json(d, field, p, probes);
-  if(subcommand == "path") {
-    j["targets"] = target_json;
-    j["path_direction"] = p.path_direction;
-    j["paths"] = paths;
-    if(!paths.empty()) j["path"] = paths[0];
-  }
-  if(!comparison.empty()) j["comparison"] = comparison;
-  j["pictures"] = pictures;
-  if(pictures.contains("surface") || pictures.contains("comparison"))
-    j["picture"] = {{"file", pictures.contains("comparison") ? "compare.png" : "distance.png"}};
-  j["files"] = files;
-  j["timings"] = {{"load_seconds", load_seconds},
-                  {"solve_seconds", s.seconds},
-                  {"path_seconds", s.path_seconds},
-                  {"output_seconds", seconds_since(t1)}};
-  write_json(join_path(out.directory, "summary.json"), j);
-  return j;
+  Mesh_adapter a(p);
+  return run_pipeline(a, out, subcommand);
 }
 
 } // namespace ag_cli

@@ -4,15 +4,18 @@
 // Author(s): The Anisotropic_geodesic developers
 
 // `distance` and `path` on a triangle mesh read from a file (`--mesh FILE`): the problem as read
-// from the command line, the loaded mesh with its locator, and the run. The loaded mesh and the
-// solve are separate from the run so that later subcommands (segment, match) reuse them.
+// from the command line (mesh_options.cpp), the loaded mesh with its locator, and the run through
+// the pipeline with the mesh's adapter (mesh_problem.cpp). The loaded mesh is separate from the
+// run so that `segment` reuses it.
 
 #ifndef AG_CLI_MESH_PROBLEM_H
 #define AG_CLI_MESH_PROBLEM_H
 
-#include "output/output.h"
-#include "domains/plane_problem.h"
+#include "commands/commands.h"
+#include "commands/common_options.h"
 #include "domains/surface_model.h"
+#include "output/output.h"
+#include "run/settings.h"
 
 #include <CGAL/Surface_mesh.h>
 
@@ -67,6 +70,9 @@ Mesh_point_spec parse_mesh_point(const std::string& option, const std::string& t
 /// Reads `--metric`, `--delta`, `--delta-relative` for a mesh.
 Mesh_metric_spec parse_mesh_metric(const std::string& metric, const std::optional<std::string>& delta,
                                    const std::optional<std::string>& delta_relative);
+
+/// --metric (default `default_type`), --delta and --delta-relative of `vm` for a mesh.
+Mesh_metric_spec read_mesh_metric(const po::variables_map& vm, const std::string& default_type);
 
 /// A problem on a mesh file.
 struct Mesh_problem
@@ -153,6 +159,22 @@ isolines, seeds and paths), with targets path.vtp, with `p.compare` compare.png 
 `comparison` entry. `subcommand` is "distance" or "path".
 */
 Json run_mesh_problem(const Mesh_problem& p, const Output_target& out, const std::string& subcommand);
+
+/// The mesh options of `distance`, `path` and `segment`: --mesh, --subdivide, --view, --up.
+po::options_description mesh_options();
+
+/// Help text on mesh points and metrics, for --help.
+std::string mesh_help();
+
+/// Whether `vm` names a mesh domain (`--mesh`).
+bool has_mesh_domain(const po::variables_map& vm);
+
+/// The mesh problem of `vm` (domain, metric, seeds, probes, targets, solver, view).
+Mesh_problem read_mesh_problem(const po::variables_map& vm);
+
+/// `distance` or `path` (`subcommand`) on `--mesh`, parsed into `vm`: the run into --out and a
+/// few lines on stdout.
+int run_mesh_subcommand(const po::variables_map& vm, const Invocation& in, const std::string& subcommand);
 
 } // namespace ag_cli
 

@@ -78,28 +78,22 @@ Json segment_mesh(const Mesh_segment_problem& p, const Output_target& out)
   const std::vector<double> areas = AG::mesh_vertex_areas(d);
   Json levels = Json::array(), segments = Json::array();
   std::vector<Surface_panel> panels;
-  for(int level = 0; level < clusters.number_of_levels(); ++level) {
-    const auto signatures = AG::shape_cluster_signatures(clusters, level, AG::make_difference_curvature_map(mdc),
-                                                         CGAL::make_property_map(areas));
-    const auto& cs = clusters.clusters(level);
-    Json adjacency = Json::array();
-    for(const auto& ab : clusters.adjacency(level)) adjacency.push_back({ab.first, ab.second});
-    levels.push_back({{"level", level}, {"clusters", cs.size()}, {"adjacency", adjacency}});
-    // The labels are per node (the domain's order); the panel is per mesh vertex.
-    Surface_panel panel = mesh_panel_geometry(mesh, p.mesh.up_axis);
-    panel.label.reserve(mesh.number_of_vertices());
-    for(auto v : mesh.vertices()) panel.label.push_back(clusters.label(level, d.node(v)));
-    for(std::size_t c = 0; c < cs.size(); ++c) {
-      const auto x = d.coordinates(cs[c].seed);
-      panel.marks.push_back(view_point(x, p.mesh.up_axis));
-      const std::size_t v = std::size_t(d.vertex(cs[c].seed));
-      segments.push_back(segment_json(level, cs[c],
-                                      {{"at", "v:" + std::to_string(v)}, {"vertex", v}, {"point", {x[0], x[1], x[2]}}},
-                                      signatures[c]));
-    }
-    panel.title = level_title(out.title, level, cs.size());
-    panels.push_back(std::move(panel));
-  }
+  describe_levels(
+      clusters, AG::make_difference_curvature_map(mdc), CGAL::make_property_map(areas), out.title,
+      [&](int level) {
+        // The labels are per node (the domain's order); the panel is per mesh vertex.
+        Surface_panel panel = mesh_panel_geometry(mesh, p.mesh.up_axis);
+        panel.label.reserve(mesh.number_of_vertices());
+        for(auto v : mesh.vertices()) panel.label.push_back(clusters.label(level, d.node(v)));
+        return panel;
+      },
+      [&](Cli_mesh_domain::Node_index n) {
+        const auto x = d.coordinates(n);
+        const std::size_t v = std::size_t(d.vertex(n));
+        return std::make_pair(Json{{"at", "v:" + std::to_string(v)}, {"vertex", v}, {"point", {x[0], x[1], x[2]}}},
+                              view_point(x, p.mesh.up_axis));
+      },
+      levels, segments, panels);
 
   Json files = {"summary.json", "segments.ply"};
   {
@@ -117,9 +111,7 @@ Json segment_mesh(const Mesh_segment_problem& p, const Output_target& out)
                                  [](Cli_mesh::Vertex_index) { return std::numeric_limits<double>::quiet_NaN(); }),
                                po);
   }
-  View view;
-  view.azimuth = p.mesh.azimuth;
-  view.elevation = p.mesh.elevation;
+  const View view = camera_view(p.mesh.azimuth, p.mesh.elevation);
 
   Json j;
   j["program"] = {{"name", "anisotropic_geodesic"}, {"subcommand", "segment"}};

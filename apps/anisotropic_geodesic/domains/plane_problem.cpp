@@ -3,20 +3,21 @@
 //
 // Author(s): The Anisotropic_geodesic developers
 
-// The plane problem: grid, constant metric, seeds -> solve -> summary.json, VTI, PNG.
-// Everything that depends on the dimension is a template on D, instantiated for 2 and 3 by
-// run_plane_problem().
+// The plane's adapter of the run pipeline: grid, constant metric, seeds -> solve -> summary.json
+// (with the errors against the closed form), VTI, PNG. Everything that depends on the dimension
+// is a template on D, instantiated for 2 and 3 by run_plane_problem().
 
 #include "domains/plane_problem.h"
 
 #include "commands/cli_error.h"
 #include "output/output.h"
+#include "run/pipeline.h"
+#include "run/solve.h"
 #include "run/solver_output.h"
 
 #include <CGAL/Simple_cartesian.h>
 
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Grid_stencil.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Constant_tensor_field.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
@@ -51,13 +52,6 @@ struct Types
   typedef typename Grid::Coordinates Point;
   typedef Eigen::Matrix<double, D, D> Tensor;
 };
-
-std::string point_text(const std::vector<double>& p)
-{
-  std::ostringstream s;
-  for(std::size_t i = 0; i < p.size(); ++i) s << (i ? "," : "") << p[i];
-  return s.str();
-}
 
 std::string extent_text(const std::vector<std::array<double, 2>>& e)
 {
@@ -105,17 +99,6 @@ typename Types<D>::Grid make_grid(const Plane_problem& p)
     origin[a] = p.extent[a][0];
   }
   return typename Types<D>::Grid(sizes, spacing, origin, periodic);
-}
-
-template <int D>
-typename Types<D>::Solver::Stencil make_stencil(const std::string& name)
-{
-  if(name.empty()) return Types<D>::Solver::Local_update::default_stencil();
-  try {
-    return AG::grid_stencil_by_name<D>(name);
-  } catch(const AG::Invalid_input& e) {
-    throw Usage_error(bad_argument("stencil", name, e.what()));
-  }
 }
 
 // The closed form of a constant metric: the minimum over the seeds, and on periodic axes over
@@ -283,58 +266,98 @@ Json write_picture(const Plane_problem& p, const typename Types<D>::Field& f, co
   return j;
 }
 
+// The plane in the run pipeline (run/pipeline.h): no targets, no compared metrics.
+template <int D>
+class Plane_adapter
+{
+public:
+  typedef Types<D> T;
+  typedef typename T::Field Field;
+  typedef Matrix Metric_spec;
+  static constexpr bool traces_paths = false;
+
+  // The solver is made here, before the output folder: its constructor checks the tensor (SPD)
+  // and add_source() the seeds.
+  explicit Plane_adapter(const Plane_problem& p)
+    : p_(p), start_(std::chrono::steady_clock::now()), grid_(make_grid<D>(p)), metric_(to_tensor<D>(p.metric)),
+      stencil_(stencil_by_name<D, typename T::Solver>(p.solver.stencil)), solver_(grid_, metric_, stencil_),
+      exact_(p)
+  {
+    std::vector<typename T::Point> seeds;
+    for(const auto& s : p.seeds) seeds.push_back(to_point<D>(s));
+    add_sources(solver_, seeds);
+    setup_seconds_ = seconds_since(start_);
+  }
+  Plane_adapter(const Plane_adapter&) = delete;
+  Plane_adapter& operator=(const Plane_adapter&) = delete;
+
+  const Metric_spec& metric() const { return p_.metric; }
+
+  Solution<Field> solve(const Metric_spec&)
+  {
+    return solve_with_settings(solver_, p_.solver, metric_json<D>(p_), stencil_.name, std::chrono::steady_clock::now());
+  }
+
+  void write_field(const Solution<Field>& s, const Output_target& out, const std::string&, Json& files) const
+  {
+    try {
+      AG::IO::write_vtk_image(join_path(out.directory, "distance.vti"), *s.field);
+    } catch(const AG::Invalid_input& e) {
+      throw std::runtime_error(e.what()); // the directory was writable: a failure now is not the input's fault
+    }
+    files.push_back("distance.vti");
+  }
+
+  Json write_pictures(const Solution<Field>& s, const Output_target& out, const std::string&, Json& files) const
+  {
+    if(!pictures_available()) return Json();
+    const Json picture = write_picture<D>(p_, *s.field, out, D == 2 ? "distance.png" : "distance_slice.png");
+    files.push_back(picture["file"]);
+    return picture;
+  }
+
+  void describe(Json& j, const Solution<Field>& s) const
+  {
+    Json extent = Json::array();
+    for(const auto& e : p_.extent) extent.push_back({e[0], e[1]});
+    j["domain"] = {{"type", "plane"}, {"dimension", D}, {"extent", extent}, {"periodic", p_.periodic}};
+    j["grid"] = grid_json<D>(grid_);
+    j["metric"] = s.metric;
+    j["solver"] = s.solver;
+  }
+
+  void add_points(Json& j, const Solution<Field>& s) const
+  {
+    Json seeds = Json::array();
+    for(std::size_t i = 0; i < p_.seeds.size(); ++i) seeds.push_back({{"at", p_.seeds[i]}, {"label", int(i)}});
+    j["seeds"] = seeds;
+    j["probes"] = probes_json<D>(p_, *s.field, exact_);
+    j["accuracy"] = accuracy_json<D>(*s.field, exact_);
+  }
+
+  void add_pictures(Json& j, const Json& picture) const { j["picture"] = picture; }
+
+  void add_timings(Json& j, const Solution<Field>& s, double output_seconds) const
+  {
+    j["timings"] = {{"setup_seconds", setup_seconds_}, {"solve_seconds", s.seconds}, {"output_seconds", output_seconds}};
+  }
+
+private:
+  const Plane_problem& p_;
+  const std::chrono::steady_clock::time_point start_;
+  typename T::Grid grid_;
+  typename T::Metric metric_;
+  typename T::Solver::Stencil stencil_;
+  typename T::Solver solver_;
+  Closed_form<D> exact_;
+  double setup_seconds_ = 0;
+};
+
 template <int D>
 Json run(const Plane_problem& p, const Output_target& out)
 {
-  typedef Types<D> T;
-  const auto t0 = std::chrono::steady_clock::now();
-  const typename T::Grid grid = make_grid<D>(p);
-  const typename T::Metric metric(to_tensor<D>(p.metric));
-  const typename T::Solver::Stencil stencil = make_stencil<D>(p.solver.stencil);
-  // The constructor checks the tensor (SPD) and add_source the seeds: both before any file is written.
-  typename T::Solver solver(grid, metric, stencil);
-  for(std::size_t i = 0; i < p.seeds.size(); ++i) solver.add_source(to_point<D>(p.seeds[i]), int(i));
-  const AG::Fim_options<double> options = make_options(p.solver);
-  const double setup_seconds = seconds_since(t0);
-
-  prepare_output_directory(out.directory);
-  const auto t1 = std::chrono::steady_clock::now();
-  const typename T::Field field = solver.solve(options);
-  const double solve_seconds = seconds_since(t1);
-
-  const auto t2 = std::chrono::steady_clock::now();
-  const Closed_form<D> exact(p);
-  Json files = {"summary.json", "distance.vti"};
-  try {
-    AG::IO::write_vtk_image(join_path(out.directory, "distance.vti"), field);
-  } catch(const AG::Invalid_input& e) {
-    throw std::runtime_error(e.what()); // the directory was writable: a failure now is not the input's fault
-  }
-  Json picture;
-  if(pictures_available()) {
-    picture = write_picture<D>(p, field, out, D == 2 ? "distance.png" : "distance_slice.png");
-    files.push_back(picture["file"]);
-  }
-
-  Json extent = Json::array(), seeds = Json::array();
-  for(const auto& e : p.extent) extent.push_back({e[0], e[1]});
-  for(std::size_t i = 0; i < p.seeds.size(); ++i) seeds.push_back({{"at", p.seeds[i]}, {"label", int(i)}});
-  Json s;
-  s["program"] = {{"name", "anisotropic_geodesic"}, {"subcommand", "distance"}};
-  s["command"] = out.command_line;
-  s["domain"] = {{"type", "plane"}, {"dimension", D}, {"extent", extent}, {"periodic", p.periodic}};
-  s["grid"] = grid_json<D>(grid);
-  s["metric"] = metric_json<D>(p);
-  s["solver"] = solver_json(field.statistics(), stencil.name, options);
-  s["seeds"] = seeds;
-  s["probes"] = probes_json<D>(p, field, exact);
-  s["accuracy"] = accuracy_json<D>(field, exact);
-  s["picture"] = picture;
-  s["files"] = files;
-  s["timings"] = {{"setup_seconds", setup_seconds}, {"solve_seconds", solve_seconds},
-                  {"output_seconds", seconds_since(t2)}};
-  write_json(join_path(out.directory, "summary.json"), s);
-  return s;
+  Plane_adapter<D> a(p);
+  return run_pipeline(a, out, "distance");
 }
 
 } // namespace

@@ -5,35 +5,23 @@
 
 // A distance problem on a plane (2D) or a box (3D) with a constant metric, as plain data, so
 // that the `distance` subcommand and the demo describe cases the same way, whatever the
-// dimension; run_plane_problem() turns it into a grid, a solve and the output files.
+// dimension; run_plane_problem() runs it through the pipeline (run/pipeline.h) with the plane's
+// adapter: a grid, a solve against the closed form, and the output files.
 
 #ifndef AG_CLI_PLANE_PROBLEM_H
 #define AG_CLI_PLANE_PROBLEM_H
 
-#include "output/output.h"
+#include "commands/commands.h"
+#include "commands/common_options.h"
 #include "commands/parse_arguments.h"
+#include "output/output.h"
+#include "run/settings.h"
 
 #include <array>
-#include <limits>
-#include <optional>
 #include <string>
 #include <vector>
 
 namespace ag_cli {
-
-/// Settings of the Fast Iterative Method; unset ones keep the library's defaults.
-struct Solver_settings
-{
-  /// Stencil name ("4", "8", "16", "6", "26"); empty: the library's default stencil.
-  std::string stencil;
-  /// Threads; 0 uses every core.
-  int threads = 0;
-  std::optional<double> tolerance;
-  std::optional<double> stop_distance;
-  std::optional<double> initialization_radius;
-  /// Progress lines on stderr.
-  bool verbose = false;
-};
 
 /// A plane (or box) problem; coordinates are in the plane's units.
 struct Plane_problem
@@ -52,16 +40,6 @@ struct Plane_problem
   Solver_settings solver;
 };
 
-/// Where and under what name a run writes its files.
-struct Output_target
-{
-  std::string directory;
-  /// The command line, recorded in summary.json.
-  std::vector<std::string> command_line;
-  /// A line of text written on the pictures (empty: none).
-  std::string title;
-};
-
 /// Checks what the parsers cannot see alone (seeds and probes inside the extent, at least one
 /// seed); throws Usage_error naming the option.
 void validate(const Plane_problem& p);
@@ -73,6 +51,13 @@ Throws Usage_error for an unusable output directory and the library's Invalid_in
 it rejects (for instance a metric that is not positive definite), before writing anything.
 */
 Json run_plane_problem(const Plane_problem& p, const Output_target& out);
+
+/// The problem of `distance --plane`: --grid, --extent, --periodic, --metric, --seed, --probe and
+/// the solver options of `vm`.
+Plane_problem read_plane_problem(const po::variables_map& vm);
+
+/// `distance --plane`, parsed into `vm`: the run into --out and a few lines on stdout.
+int run_plane_subcommand(const po::variables_map& vm, const Invocation& in);
 
 } // namespace ag_cli
 

@@ -4,14 +4,17 @@
 // Author(s): The Anisotropic_geodesic developers
 
 // `distance`, `path` and `curvature` on a parametric surface (`--surface NAME[:k=v,...]`):
-// the problem as read from the command line, and its run.
+// the problem as read from the command line (surface_options.cpp), and its run through the
+// pipeline with the surface's adapter (surface_problem.cpp).
 
 #ifndef AG_CLI_SURFACE_PROBLEM_H
 #define AG_CLI_SURFACE_PROBLEM_H
 
-#include "output/output.h"
-#include "domains/plane_problem.h"
+#include "commands/commands.h"
+#include "commands/common_options.h"
 #include "domains/surface_model.h"
+#include "output/output.h"
+#include "run/settings.h"
 
 #include <array>
 #include <optional>
@@ -76,6 +79,20 @@ path.vtp (the 3D paths), and with `p.compare` compare.png (one panel per metric)
 `comparison` entry in the summary. `subcommand` is "distance" or "path".
 */
 Json run_surface_problem(const Surface_problem& p, const Output_target& out, const std::string& subcommand);
+
+/// --grid NUxNV of a surface (default 200x200).
+std::array<int, 2> read_surface_grid(const po::variables_map& vm);
+
+/// --metric (default `default_type`), --delta and --delta-relative of a surface.
+Surface_metric_spec read_surface_metric(const po::variables_map& vm, const std::string& default_type);
+
+/// The problem of `distance` or `path` on `--surface`: the surface, grid, metric, points, path
+/// direction, compared metrics and solver settings of `vm`.
+Surface_problem read_surface_problem(const po::variables_map& vm);
+
+/// `distance` or `path` (`subcommand`) on `--surface`, parsed into `vm`: the run into --out and a
+/// few lines on stdout.
+int run_surface_subcommand(const po::variables_map& vm, const Invocation& in, const std::string& subcommand);
 
 /// The `curvature` report at (u, v): point, normal, k1, k2, directions, K, H, MC and MDC tensors
 /// (MDC on the grid `grid`, at the node nearest to (u, v)).

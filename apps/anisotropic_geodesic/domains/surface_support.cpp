@@ -10,8 +10,6 @@
 
 namespace ag_cli {
 
-Json vec3_json(const Eigen::Vector3d& v) { return Json::array({v[0], v[1], v[2]}); }
-
 Eigen::Vector3d point_of(const Any_surface& s, double u, double v) { return s.jet(u, v).S; }
 
 Json at_json(const Any_surface& s, const std::array<double, 2>& uv)

@@ -31,9 +31,6 @@ typedef CGAL::Anisotropic_geodesic::Regular_grid_2<Surface_traits> Surface_grid;
 /// A distance field on it.
 typedef CGAL::Anisotropic_geodesic::Distance_field<Surface_grid> Surface_field;
 
-/// `[x, y, z]`.
-Json vec3_json(const Eigen::Vector3d& v);
-
 /// The 3D point S(u, v).
 Eigen::Vector3d point_of(const Any_surface& s, double u, double v);
 

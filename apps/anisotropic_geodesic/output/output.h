@@ -22,6 +22,13 @@ namespace ag_cli {
 /// JSON objects keep the order in which keys are written, so that summary.json reads top-down.
 typedef nlohmann::ordered_json Json;
 
+/// `[x, y, z]` of a 3D point or vector (anything with `[0]`, `[1]`, `[2]`).
+template <class V>
+Json vec3_json(const V& v)
+{
+  return Json::array({v[0], v[1], v[2]});
+}
+
 /// Creates `directory` (and its parents) if needed and checks that a file can be written in it.
 /// Throws Usage_error naming `option` and the directory otherwise.
 void prepare_output_directory(const std::string& directory, const std::string& option = "out");

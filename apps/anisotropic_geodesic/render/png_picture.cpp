@@ -3,8 +3,8 @@
 //
 // Author(s): The Anisotropic_geodesic developers
 
-// PNG pictures with CImg. Only this file includes CImg.h: it is a large header, and a build
-// without CImg (AG_HAVE_CIMG undefined) still has every other output.
+// PNG pictures of rasters with CImg (render/cimg.h); the colour map and the number format of
+// every picture.
 
 #include "output/output.h"
 
@@ -14,12 +14,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#ifdef AG_HAVE_CIMG
-#ifndef cimg_display
-#define cimg_display 0
-#endif
-#include <CImg.h>
-#endif
+#include "render/cimg.h"
 
 namespace ag_cli {
 

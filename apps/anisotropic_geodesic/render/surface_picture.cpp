@@ -18,12 +18,7 @@
 #include <limits>
 #include <stdexcept>
 
-#ifdef AG_HAVE_CIMG
-#ifndef cimg_display
-#define cimg_display 0
-#endif
-#include <CImg.h>
-#endif
+#include "render/cimg.h"
 
 namespace ag_cli {
 

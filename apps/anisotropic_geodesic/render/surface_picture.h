@@ -68,6 +68,15 @@ struct View
   double mark_radius = 5;
 };
 
+/// The default view with the camera at `azimuth` and `elevation` (degrees).
+inline View camera_view(double azimuth, double elevation)
+{
+  View v;
+  v.azimuth = azimuth;
+  v.elevation = elevation;
+  return v;
+}
+
 /// An RGB picture, row 0 at the top, 3 bytes per pixel.
 struct Rgb_image
 {

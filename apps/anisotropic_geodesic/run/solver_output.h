@@ -11,7 +11,7 @@
 #define AG_CLI_SOLVER_OUTPUT_H
 
 #include "output/output.h"
-#include "domains/plane_problem.h"
+#include "run/settings.h"
 
 #include <CGAL/Anisotropic_geodesic/Solver/Fim_options.h>
 
