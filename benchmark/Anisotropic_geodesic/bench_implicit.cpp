@@ -14,10 +14,10 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Implicit_band.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Bspline_volume_oracle.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Implicit_surfaces.h>
 #include <CGAL/Anisotropic_geodesic/IO/read_volume_image.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Implicit_curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 

@@ -12,10 +12,10 @@
 //   bench_mesh --benchmark_counters_tabular=true
 
 #include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_domain.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Triangle_mesh_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Mesh_curvature_tensor.h>
-#include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 #include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path_on_mesh.h>
+#include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>

@@ -11,9 +11,9 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Parameter_grid.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Height_field_surface.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surfaces.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 

@@ -5,8 +5,8 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Parameter_grid.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Compound_cylinder.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Difference_curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Segmentation/parametric_grid_maps.h>
 #include <CGAL/Anisotropic_geodesic/Segmentation/segment_into_shape_clusters.h>

@@ -34,3 +34,16 @@ if(TARGET doc)
     TIMEOUT 600
     FAIL_REGULAR_EXPRESSION "[Ww]arning:;[Ee]rror:")
 endif()
+
+# The layers of the headers (manual, section Architecture): no header includes one of a later
+# layer, the umbrella header is in layer order; the self-test checks that violations are found.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME check_layers
+           COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check_layers.py"
+                   "${PROJECT_SOURCE_DIR}/include")
+  add_test(NAME check_layers_self_test
+           COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check_layers.py" --self-test)
+else()
+  message(STATUS "Anisotropic_geodesic tests: no Python 3: the layer check (scripts/check_layers.py) is not run.")
+endif()

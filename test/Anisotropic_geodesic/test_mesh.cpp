@@ -22,7 +22,7 @@
 #include <CGAL/Anisotropic_geodesic/Metric/Constant_tensor_field.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_domain.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Triangle_mesh_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Mesh_curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/compute_anisotropic_geodesic_distances_on_mesh.h>
 #include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path_on_mesh.h>
@@ -33,7 +33,7 @@
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surfaces.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Regular_grid_hopf_lax_update.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>

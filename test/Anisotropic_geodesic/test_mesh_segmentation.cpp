@@ -12,7 +12,7 @@
 #include "test_support.h"
 
 #include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_domain.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Triangle_mesh_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Compound_cylinder.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Height_field_surface.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Mesh_difference_curvature_tensor.h>

@@ -26,7 +26,7 @@
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Implicit_band.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Parameter_grid.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Compound_cylinder.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Implicit_surfaces.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surfaces.h>

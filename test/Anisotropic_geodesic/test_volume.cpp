@@ -15,7 +15,7 @@
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 
 #include <CGAL/Anisotropic_geodesic/Domain/Bspline_volume_oracle.h>
-#include <CGAL/Anisotropic_geodesic/IO/Volume_image.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Volume_image.h>
 #include <CGAL/Anisotropic_geodesic/IO/read_volume_image.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_vtk_image.h> // its IO::internal must not hide ours
 

@@ -22,8 +22,8 @@
 #include "run/solver_output.h"
 
 #include <CGAL/Anisotropic_geodesic/Discretization/Implicit_band.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_vtk_image.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Implicit_curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Tensor_field_from_functor.h>
 #include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path.h>

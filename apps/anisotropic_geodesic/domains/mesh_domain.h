@@ -13,7 +13,7 @@
 #include "render/surface_picture.h"
 
 #include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_domain.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Triangle_mesh_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Mesh_curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Mesh_difference_curvature_tensor.h>
 

@@ -18,10 +18,10 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/IO/write_vtk_image.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Constant_tensor_field.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
-#include <CGAL/Anisotropic_geodesic/IO/write_vtk_image.h>
 
 #include <Eigen/Eigenvalues>
 

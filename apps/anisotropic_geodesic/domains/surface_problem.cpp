@@ -14,9 +14,9 @@
 #include "run/solver_output.h"
 
 #include <CGAL/Anisotropic_geodesic/Discretization/Parameter_grid.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Geometry/Parametric_geometry.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_vtk_image.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Difference_curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path.h>

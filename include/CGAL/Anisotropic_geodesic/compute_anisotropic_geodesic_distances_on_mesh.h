@@ -7,9 +7,9 @@
 #define CGAL_ANISOTROPIC_GEODESIC_COMPUTE_ANISOTROPIC_GEODESIC_DISTANCES_ON_MESH_H
 
 #include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_domain.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Triangle_mesh_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 
 #include <CGAL/Named_function_parameters.h>

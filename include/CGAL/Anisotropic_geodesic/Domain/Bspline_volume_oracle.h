@@ -8,8 +8,8 @@
 
 #include <CGAL/number_utils.h>
 
+#include <CGAL/Anisotropic_geodesic/Domain/Volume_image.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
-#include <CGAL/Anisotropic_geodesic/IO/Volume_image.h>
 #include <CGAL/Anisotropic_geodesic/internal/cubic_bspline.h>
 #include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
 

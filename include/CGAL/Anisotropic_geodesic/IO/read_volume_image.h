@@ -6,8 +6,8 @@
 #ifndef CGAL_ANISOTROPIC_GEODESIC_IO_READ_VOLUME_IMAGE_H
 #define CGAL_ANISOTROPIC_GEODESIC_IO_READ_VOLUME_IMAGE_H
 
+#include <CGAL/Anisotropic_geodesic/Domain/Volume_image.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
-#include <CGAL/Anisotropic_geodesic/IO/Volume_image.h>
 
 #include <CGAL/Image_3.h>
 #include <CGAL/ImageIO.h>

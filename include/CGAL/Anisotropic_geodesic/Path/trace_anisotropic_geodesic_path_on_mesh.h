@@ -9,8 +9,8 @@
 #include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_domain.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
+#include <CGAL/Anisotropic_geodesic/Path/Path_result.h>
 #include <CGAL/Anisotropic_geodesic/Path/internal/mesh_path_face_walk.h>
-#include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>

@@ -6,7 +6,7 @@
 #ifndef CGAL_ANISOTROPIC_GEODESIC_SEGMENTATION_MESH_VERTEX_MAPS_H
 #define CGAL_ANISOTROPIC_GEODESIC_SEGMENTATION_MESH_VERTEX_MAPS_H
 
-#include <CGAL/Anisotropic_geodesic/Metric/Mesh_curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/Geometry/Mesh_principal_curvatures.h>
 
 #include <CGAL/number_utils.h>
 

@@ -8,8 +8,8 @@
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fim_options.h>
-#include <CGAL/Anisotropic_geodesic/Solver/Hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
 
 #include <CGAL/assertions.h>

@@ -12,7 +12,8 @@
 #include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_domain.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
-#include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path.h>
+#include <CGAL/Anisotropic_geodesic/Path/Path_result.h>
+#include <CGAL/Anisotropic_geodesic/Path/internal/path_point_to_string.h>
 
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/boost/graph/helpers.h>

@@ -3,14 +3,14 @@
 //
 // Author(s): The Anisotropic_geodesic developers
 
-#ifndef CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_REGULAR_GRID_HOPF_LAX_UPDATE_H
-#define CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_REGULAR_GRID_HOPF_LAX_UPDATE_H
+#ifndef CGAL_ANISOTROPIC_GEODESIC_LOCAL_UPDATE_REGULAR_GRID_HOPF_LAX_UPDATE_H
+#define CGAL_ANISOTROPIC_GEODESIC_LOCAL_UPDATE_REGULAR_GRID_HOPF_LAX_UPDATE_H
 
 #include <CGAL/Anisotropic_geodesic/Discretization/Grid_stencil.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
-#include <CGAL/Anisotropic_geodesic/Solver/Hopf_lax_update.h>
-#include <CGAL/Anisotropic_geodesic/internal/hopf_lax_simplex.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/internal/hopf_lax_simplex.h>
 #include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
 #include <CGAL/Anisotropic_geodesic/internal/symmetric_tensor.h>
 
@@ -44,7 +44,7 @@ struct Is_constant_tensor_field<F, std::enable_if_t<F::is_constant>> : std::true
 } // namespace internal
 
 /*!
-\ingroup PkgAnisotropicGeodesicSolver
+\ingroup PkgAnisotropicGeodesicLocalUpdate
 
 \brief The Hopf-Lax update on a `Regular_grid` with a `Grid_stencil`.
 
@@ -936,4 +936,4 @@ private:
 } // namespace Anisotropic_geodesic
 } // namespace CGAL
 
-#endif // CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_REGULAR_GRID_HOPF_LAX_UPDATE_H
+#endif // CGAL_ANISOTROPIC_GEODESIC_LOCAL_UPDATE_REGULAR_GRID_HOPF_LAX_UPDATE_H

@@ -3,13 +3,13 @@
 //
 // Author(s): The Anisotropic_geodesic developers
 
-#ifndef CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_TRIANGLE_MESH_HOPF_LAX_UPDATE_H
-#define CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_TRIANGLE_MESH_HOPF_LAX_UPDATE_H
+#ifndef CGAL_ANISOTROPIC_GEODESIC_LOCAL_UPDATE_TRIANGLE_MESH_HOPF_LAX_UPDATE_H
+#define CGAL_ANISOTROPIC_GEODESIC_LOCAL_UPDATE_TRIANGLE_MESH_HOPF_LAX_UPDATE_H
 
 #include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_domain.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
-#include <CGAL/Anisotropic_geodesic/Solver/Hopf_lax_update.h>
-#include <CGAL/Anisotropic_geodesic/internal/hopf_lax_simplex.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/internal/hopf_lax_simplex.h>
 #include <CGAL/Anisotropic_geodesic/internal/symmetric_tensor.h>
 
 #include <CGAL/number_utils.h>
@@ -44,7 +44,7 @@ struct One_ring_stencil
 {};
 
 /*!
-\ingroup PkgAnisotropicGeodesicSolver
+\ingroup PkgAnisotropicGeodesicLocalUpdate
 
 \brief The Hopf-Lax update on the vertices of a triangle mesh (`Triangle_mesh_domain`), for a
 field of 3 x 3 tangent tensors `M3` given per vertex.
@@ -309,4 +309,4 @@ private:
 } // namespace Anisotropic_geodesic
 } // namespace CGAL
 
-#endif // CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_TRIANGLE_MESH_HOPF_LAX_UPDATE_H
+#endif // CGAL_ANISOTROPIC_GEODESIC_LOCAL_UPDATE_TRIANGLE_MESH_HOPF_LAX_UPDATE_H

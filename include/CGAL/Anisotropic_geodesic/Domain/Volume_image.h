@@ -3,8 +3,8 @@
 //
 // Author(s): The Anisotropic_geodesic developers
 
-#ifndef CGAL_ANISOTROPIC_GEODESIC_IO_VOLUME_IMAGE_H
-#define CGAL_ANISOTROPIC_GEODESIC_IO_VOLUME_IMAGE_H
+#ifndef CGAL_ANISOTROPIC_GEODESIC_DOMAIN_VOLUME_IMAGE_H
+#define CGAL_ANISOTROPIC_GEODESIC_DOMAIN_VOLUME_IMAGE_H
 
 #include <CGAL/number_utils.h>
 
@@ -27,7 +27,7 @@ namespace CGAL {
 namespace Anisotropic_geodesic {
 
 /*!
-\ingroup PkgAnisotropicGeodesicIO
+\ingroup PkgAnisotropicGeodesicDomains
 
 \brief A scalar volume image: `nx` x `ny` x `nz` voxel values on a regular lattice in world space.
 
@@ -257,4 +257,4 @@ private:
 } // namespace Anisotropic_geodesic
 } // namespace CGAL
 
-#endif // CGAL_ANISOTROPIC_GEODESIC_IO_VOLUME_IMAGE_H
+#endif // CGAL_ANISOTROPIC_GEODESIC_DOMAIN_VOLUME_IMAGE_H
