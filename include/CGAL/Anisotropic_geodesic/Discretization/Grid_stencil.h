@@ -35,7 +35,8 @@ and, in 3D, pairs) are their faces, tried when the minimiser lies on the boundar
 The stencil must be symmetric (`o` is a vertex if and only if `-o` is): the solver uses the
 vertices of a node also as the nodes that depend on it.
 
-Use the factory functions `axis_stencil()`, `box_stencil()` and `wide_stencil_2()`.
+Use the factory functions `axis_stencil()`, `box_stencil()` and `wide_stencil_2()`, or
+`selling_stencil()` for the adaptive stencils of `Selling_update`, which have no fixed offsets.
 
 \tparam D the dimension, 2 or 3
 */
@@ -51,8 +52,11 @@ struct Grid_stencil
   std::vector<std::array<int, 3>> triples;
   /// The largest absolute offset coordinate.
   int radius = 0;
-  /// A short name for reports (`"4"`, `"8"`, `"16"`, `"6"`, `"26"`).
+  /// A short name for reports (`"4"`, `"8"`, `"16"`, `"6"`, `"26"`, `"selling"`).
   std::string name;
+  /// `true` for `selling_stencil()`: the offsets are chosen per node from the tensor
+  /// (`Selling_update`), and `vertices`, `pairs` and `triples` are empty.
+  bool adaptive = false;
 };
 
 namespace internal {
@@ -210,23 +214,45 @@ inline Grid_stencil<2> wide_stencil_2()
 /*!
 \ingroup PkgAnisotropicGeodesicDiscretizations
 
-The stencil named `name`: `"4"`, `"8"`, `"16"` in 2D, `"6"`, `"26"` in 3D, as used by the
-command line's `--stencil`.
+The adaptive stencil of Selling's decomposition (Mirebeau 2014): at each node the tensor, in
+grid units, is written `sum_k rho_k e_k e_k^T` with `rho_k >= 0` and integer offsets `e_k` of an
+obtuse superbase (3 in 2D, 6 in 3D), and the node reads its neighbours `x +- e_k`; the offsets
+grow with the anisotropy (about its square root) and an isotropic metric gives the 4 (6) axis
+neighbours. The local update is the Eulerian scheme of `Selling_update`, monotone and causal; it
+also has a second-order mode (`Fim_options::order`). `Hopf_lax_update` on a `Regular_grid`,
+given this stencil, delegates to `Selling_update`. It has no fixed offsets: only its name
+(`"selling"`) and the flag `adaptive`.
+*/
+template <int D>
+Grid_stencil<D> selling_stencil()
+{
+  Grid_stencil<D> s;
+  s.name = "selling";
+  s.adaptive = true;
+  return s;
+}
+
+/*!
+\ingroup PkgAnisotropicGeodesicDiscretizations
+
+The stencil named `name`: `"4"`, `"8"`, `"16"` in 2D, `"6"`, `"26"` in 3D, `"selling"` in both,
+as used by the command line's `--stencil`.
 
 \throws Invalid_input if `name` is not one of those for dimension `D`.
 */
 template <int D>
 Grid_stencil<D> grid_stencil_by_name(const std::string& name)
 {
+  if(name == "selling") return selling_stencil<D>();
   if constexpr(D == 2) {
     if(name == "4") return axis_stencil<2>();
     if(name == "8") return box_stencil<2>();
     if(name == "16") return wide_stencil_2();
-    throw Invalid_input("unknown 2D stencil '" + name + "' (expected 4, 8 or 16)");
+    throw Invalid_input("unknown 2D stencil '" + name + "' (expected 4, 8, 16 or selling)");
   } else {
     if(name == "6") return axis_stencil<3>();
     if(name == "26") return box_stencil<3>();
-    throw Invalid_input("unknown 3D stencil '" + name + "' (expected 6 or 26)");
+    throw Invalid_input("unknown 3D stencil '" + name + "' (expected 6, 26 or selling)");
   }
 }
 

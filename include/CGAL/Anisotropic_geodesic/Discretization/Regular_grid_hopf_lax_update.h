@@ -9,6 +9,7 @@
 #include <CGAL/Anisotropic_geodesic/Discretization/Grid_stencil.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Selling_update.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/internal/hopf_lax_simplex.h>
 #include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
@@ -29,6 +30,7 @@
 #include <cstdint>
 #include <exception>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <type_traits>
 #include <vector>
@@ -66,6 +68,9 @@ are the same as with `CGAL::Sequential_tag`.
 The update of node `x` is the minimum, over the stencil's vertices, pairs and (3D) triples
 whose nodes exist and are reached, of the simplex solve of `internal::hopf_lax_simplex`,
 with the tensor frozen at `x`.
+
+Given `selling_stencil()`, every operation is delegated to `Selling_update` (adaptive stencils,
+Eulerian scheme), so that the stencil can be chosen at run time.
 
 \cgalModels `FimLocalUpdate`
 */
@@ -116,6 +121,10 @@ public:
                   ConcurrencyTag = ConcurrencyTag())
     : grid_(&g), stencil_(s)
   {
+    if(s.adaptive) {
+      selling_ = std::make_shared<const Selling>(g, m, s, ConcurrencyTag());
+      return;
+    }
     const int nv = int(stencil_.vertices.size());
     if(nv == 0 || nv > max_vertices)
       throw Invalid_input("Hopf_lax_update: the stencil must have between 1 and 32 vertices");
@@ -331,7 +340,7 @@ public:
   /// The stencil.
   const Stencil& stencil() const { return stencil_; }
   /// The number of stencil vertices (an upper bound of what `gather()` writes).
-  int number_of_vertices() const { return int(y_.size()); }
+  int number_of_vertices() const { return selling_ ? Selling::max_vertices : int(y_.size()); }
 
   /*!
   Writes the nodes at the stencil's vertices of `n` to `out` (`null_node` where there is none:
@@ -340,6 +349,7 @@ public:
   */
   int gather(Node_index n, Node_index* out) const
   {
+    if(selling_) return selling_->gather(n, out);
     const int nv = int(y_.size());
     const std::size_t b = Discretization::block_of(n);
     const std::size_t local = std::size_t(n) & (Discretization::block_size - 1);
@@ -386,6 +396,7 @@ public:
   */
   FT evaluate(Node_index n, const FT* v, FT best, std::uint32_t changed = ~std::uint32_t(0)) const
   {
+    if(selling_) return selling_->evaluate(n, v, best, changed);
     changed &= all_vertices_;
     const Node_data& nd = data(n);
     const FT scale = FT(nd.scale);
@@ -455,13 +466,14 @@ public:
 
   /// An upper bound of the cost of one stencil step, over all nodes: how far above a node's
   /// value the values it depends on through non-causal simplices can lie.
-  double max_step_cost() const { return max_step_; }
+  double max_step_cost() const { return selling_ ? selling_->max_step_cost() : max_step_; }
 
   /// The position of `n` among the stencil vertices of `ids[i]`, for `ids` written by
   /// `gather(n, ids)`: the opposite offset, or on a grid with poles, for a move across a pole,
   /// the offset mirrored along the pole axis.
   int reverse_index(Node_index n, int i) const
   {
+    if(selling_) return selling_->reverse_index(n, i);
     if(grid_->has_poles() && grid_->crosses_pole(n, stencil_.vertices[i]))
       return mirrored_[i];
     return opposite_[i];
@@ -477,6 +489,7 @@ public:
   */
   bool may_depend_downwind(Node_index m, int j) const
   {
+    if(selling_) return false;
     if(all_noncausal_) return true;
     const std::uint32_t mask = constant_ ? const_mask_ : mask_[record(m)];
     return (mask >> j) & 1u;
@@ -486,14 +499,35 @@ public:
   /// the exact distance for a tensor that is constant near `n`.
   FT distance(Node_index n, const Coordinates& d) const
   {
+    if(selling_) return selling_->distance(n, d);
     return CGAL::sqrt(internal::bilinear<FT, D>(data(n).n, d, d));
   }
 
   /// The dual tensor `N = M^-1` at node `n`.
   Eigen::Matrix<FT, D, D> dual_tensor(Node_index n) const
   {
+    if(selling_) return selling_->dual_tensor(n);
     return internal::unpack<FT, D>(data(n).n);
   }
+
+  /// Whether the solver must find the nodes that read a node with `for_each_dependent()`: with
+  /// `selling_stencil()`, whose stencils differ from node to node.
+  bool lists_dependents() const { return selling_ != nullptr; }
+
+  /// With `selling_stencil()`: calls `f(m, j)` for every node `m` whose stencil vertex `j` is `n`
+  /// (`Selling_update::for_each_dependent()`).
+  template <class F>
+  void for_each_dependent(Node_index n, const F& f) const
+  {
+    CGAL_precondition(selling_ != nullptr);
+    selling_->for_each_dependent(n, f);
+  }
+
+  /// \cond SKIP_IN_MANUAL
+  typedef Selling_update<Discretization, TensorField> Selling;
+  // The solver's hook for order 2 (`Fim_options::order`): the Selling update, or null.
+  const Selling* second_order_update() const { return selling_.get(); }
+  /// \endcond
 
 private:
   typedef internal::Packed_symmetric<FT, D> Packed;
@@ -889,6 +923,7 @@ private:
 
   const Discretization* grid_;
   Stencil stencil_;
+  std::shared_ptr<const Selling> selling_;  // with selling_stencil(): every operation goes there
   std::vector<Coordinates> y_;
   std::vector<std::ptrdiff_t> delta_;
   std::vector<std::uint8_t> interior_;

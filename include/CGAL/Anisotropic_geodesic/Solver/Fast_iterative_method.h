@@ -10,6 +10,7 @@
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fim_options.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Solver/internal/second_order_passes.h>
 #include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
 
 #include <CGAL/assertions.h>
@@ -163,6 +164,7 @@ public:
     Run run(*this, options);
     run.initialize();
     run.iterate();
+    if(options.order == 2 && run.stats.converged) run.refine_second_order();
     Fim_statistics st = run.stats;
     st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return run.result(st);
@@ -205,6 +207,30 @@ private:
   {
     static int value() { return int(G::default_block_sweeps); }
   };
+
+  // Whether the local update may list the nodes that read a node itself (`lists_dependents()`,
+  // `for_each_dependent()`: adaptive stencils, which are not symmetric), and whether it has a
+  // second-order mode (`second_order_update()`). The concept requires neither.
+  template <class U, class = void>
+  struct Has_dependents : std::false_type {};
+  template <class U>
+  struct Has_dependents<U, std::void_t<decltype(std::declval<const U&>().lists_dependents())>> : std::true_type {};
+  template <class U, class = void>
+  struct Has_second_order : std::false_type {};
+  template <class U>
+  struct Has_second_order<U, std::void_t<decltype(std::declval<const U&>().second_order_update())>> : std::true_type {};
+
+  bool update_lists_dependents() const
+  {
+    if constexpr(Has_dependents<Local_update>::value) return update_.lists_dependents();
+    else return false;
+  }
+
+  bool update_has_second_order() const
+  {
+    if constexpr(Has_second_order<Local_update>::value) return update_.second_order_update() != nullptr;
+    else return false;
+  }
 
   // The front window of `Fim_options::front_width`, in distance units.
   FT front_window(const Fim_options<FT>& o) const
@@ -254,6 +280,10 @@ private:
                           " must be finite and >= 0");
     if(std::isnan(CGAL::to_double(o.front_width)))
       throw Invalid_input("front width is NaN");
+    if(o.order != 1 && o.order != 2)
+      throw Invalid_input("order " + std::to_string(o.order) + " must be 1 or 2");
+    if(o.order == 2 && !update_has_second_order())
+      throw Invalid_input("order 2 needs the Selling stencil (selling_stencil(), --stencil selling)");
     if(o.number_of_threads < 0)
       throw Invalid_input("number of threads " + std::to_string(o.number_of_threads) + " must be >= 0");
     if(o.region != nullptr && o.region->size() != d_->number_of_slots())
@@ -278,6 +308,10 @@ private:
   // is the same for any number of threads.
   struct Run
   {
+    typedef typename Fast_iterative_method::FT FT_type;
+    typedef typename Fast_iterative_method::Node_index Node_index_type;
+    typedef typename Fast_iterative_method::Coordinates Coordinates_type;
+    typedef Discretization Discretization_type;
     enum : std::uint8_t { ABSENT = 0, FREE = 1, FROZEN = 2 };
     enum : std::uint8_t { ACTIVE = 1, CHECK = 2, PENDING = 4 };
     static constexpr int max_slots = 4;
@@ -331,13 +365,16 @@ private:
     // Passes per block visit: `Fim_options::max_block_sweeps`, or by default the discretization's
     // default with a front window and one pass without.
     int sweeps = 1;
+    // Whether the dependents of a node come from the local update (adaptive stencils) rather than
+    // from its own stencil vertices (symmetric stencils).
+    bool reverse = false;
 
     Run(const Fast_iterative_method& f, const Fim_options<FT>& o)
       : fim(f), opt(o), d(*f.d_), up(f.update_),
         cutoff(o.stop_distance < std::numeric_limits<FT>::infinity()
                    ? o.stop_distance + FT(2 * f.update_.max_step_cost())
                    : o.stop_distance),
-        window(f.front_window(o))
+        window(f.front_window(o)), reverse(f.update_lists_dependents())
     {}
 
     template <class T>
@@ -419,6 +456,15 @@ private:
       next_l = internal::copy_large(cur_l);
       Node_index ids[Local_update::max_vertices];
       for(Node_index n : frozen) {
+        if(reverse) {
+          for_each_dependent(n, [&](Node_index m, int back) {
+            if(!updatable(m)) return;
+            dirty[m] |= std::uint32_t(1) << back;
+            set_flags(m, flags[m] | CHECK);
+            list_block(std::uint32_t(Discretization::block_of(m)), active);
+          });
+          continue;
+        }
         const int nv = up.gather(n, ids);
         for(int i = 0; i < nv; ++i) {
           const Node_index m = ids[i];
@@ -520,12 +566,18 @@ private:
     // there; where it has not, only below its last slot (infinity if it has a free slot).
     bool may_take(int i, const Label_changes& ch, const FT* vals, const std::int32_t* labs) const
     {
+      return may_take_at(vals + i * K, labs + i * K, ch);
+    }
+
+    // The same for a node whose K slots are vals[0 ..] and labs[0 ..].
+    bool may_take_at(const FT* vals, const std::int32_t* labs, const Label_changes& ch) const
+    {
       for(int c = 0; c < ch.size; ++c) {
-        FT here = vals[i * K + K - 1];
+        FT here = vals[K - 1];
         bool has = false;
         for(int k = 0; k < K && !has; ++k)
-          if(labs[i * K + k] == ch.label[c]) {
-            here = vals[i * K + k];
+          if(labs[k] == ch.label[c]) {
+            here = vals[k];
             has = true;
           }
         // (Not above, when new: merge_slot() breaks ties by label.)
@@ -565,6 +617,10 @@ private:
       }
       if(!(change > FT(0))) return FT(0);
       visit.changed.push_back(n);
+      if(reverse) {
+        mark_dependents(n, b, mv[0], ch, visit);
+        return change;
+      }
       // The stencil is symmetric: the nodes that read n are its stencil vertices. Those whose
       // value is already below n's can only improve through a non-causal simplex. (Their values
       // are still those read into `vals`: only n changed since.) With labels the same holds per
@@ -584,6 +640,59 @@ private:
           visit.messages.push_back(Message{m, bit, false});
       }
       return change;
+    }
+
+    // update_node() for a local update that lists the dependents: the same rule, with the values
+    // of each dependent read where its block reads them.
+    void mark_dependents(Node_index n, std::size_t b, FT vn, const Label_changes& ch, Visit& visit)
+    {
+      for_each_dependent(n, [&](Node_index m, int back) {
+        if(!updatable(m)) return;
+        const std::size_t nb = Discretization::block_of(m);
+        const bool own = nb == b;
+        const std::size_t first = std::size_t(m) * K;
+        const bool causal_gain = single ? vn < (own ? next_v : cur_v)[first]
+                                        : may_take_at(&(own ? next_v : cur_v)[first], &(own ? next_l : cur_l)[first], ch);
+        if(!causal_gain && !up.may_depend_downwind(m, back)) return;
+        const std::uint32_t bit = std::uint32_t(1) << back;
+        if(own)
+          dirty[m] |= bit;
+        else
+          visit.messages.push_back(Message{m, bit, false});
+      });
+    }
+
+    template <class F>
+    void for_each_dependent(Node_index n, const F& f) const
+    {
+      if constexpr(Has_dependents<Local_update>::value) up.for_each_dependent(n, f);
+      else { (void)n; (void)f; }
+    }
+
+    // Order 2: passes of the second-order update after the first-order solve.
+    void refine_second_order()
+    {
+      if constexpr(Has_second_order<Local_update>::value) {
+        std::vector<internal::Factoring_source<FT, Coordinates>> sources;
+        if(opt.source_factoring)
+          for(const Source& s : fim.sources_) {
+            internal::Factoring_source<FT, Coordinates> f;
+            f.label = s.label;
+            if(s.is_node) {
+              f.point = d.coordinates(s.node);
+              f.node = s.node;
+            } else {
+              f.point = s.point;
+              FT best = inf;
+              d.for_each_node_near(s.point, FT(0), [&](Node_index n, const Coordinates& disp) {
+                if(disp.norm() < best) { best = disp.norm(); f.node = n; }
+              });
+            }
+            f.dual = up.second_order_update()->dual_tensor(f.node);
+            sources.push_back(f);
+          }
+        internal::second_order_passes(*this, *up.second_order_update(), sources);
+      }
     }
 
     // The update with labels: read every slot of the stencil vertices.
@@ -632,8 +741,19 @@ private:
 
     // n converged after changing: its dependents are evaluated once (CHECK), in this block now,
     // in other blocks at the next iteration.
-    void notify(std::size_t b, const Node_index* ids, int nv, Visit& visit)
+    void notify(Node_index n, std::size_t b, const Node_index* ids, int nv, Visit& visit)
     {
+      if(reverse) {
+        for_each_dependent(n, [&](Node_index m, int) {
+          if(!updatable(m)) return;
+          if(Discretization::block_of(m) == b) {
+            if(dirty[m] && !(flags[m] & ACTIVE)) set_flags(m, flags[m] | CHECK);
+          } else {
+            visit.messages.push_back(Message{m, 0, true});
+          }
+        });
+        return;
+      }
       for(int i = 0; i < nv; ++i) {
         const Node_index m = ids[i];
         if(m == Discretization::null_node || !updatable(m)) continue;
@@ -720,7 +840,7 @@ private:
           if(f & PENDING) {
             f &= std::uint8_t(~PENDING);
             set_flags(n, f);
-            notify(b, ids, nv, visit);
+            notify(n, b, ids, nv, visit);
             return;
           }
         }

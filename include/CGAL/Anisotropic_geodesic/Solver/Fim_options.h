@@ -53,6 +53,10 @@ struct Fim_statistics
   double seconds = 0;
   /// `true` if the active list emptied; `false` if the iteration cap or the callback stopped it.
   bool converged = false;
+  /// With `Fim_options::order` 2: the second-order passes made after the first-order solve.
+  int second_order_passes = 0;
+  /// With `Fim_options::order` 2: the largest change of a value in the last second-order pass.
+  double second_order_change = 0;
 };
 
 /*!
@@ -129,6 +133,30 @@ struct Fim_options
   /// the others (on the Voronoi solve of a torus segmentation, with 4 slots: 456,504 iterations
   /// instead of 264).
   FT front_width = FT(-1);
+  /*!
+  The order of the scheme, 1 (the default) or 2. Order 2 needs the Selling stencil
+  (`selling_stencil()`): after the first-order solve has converged, passes of the second-order
+  update (`Selling_update::evaluate_second_order()`: one-sided differences `(3u - 4u_1 + u_2)/2`
+  where the second neighbour is upwind, first order elsewhere) visit the nodes in the order of
+  their first-order values, Gauss-Seidel, until no value changes by more than
+  `second_order_tolerance` (at most `max_second_order_passes`). The passes are sequential, so the
+  result does not depend on the number of threads. The second-order scheme is not monotone; it
+  is not a fixed point of the first-order iteration, hence the separate passes.
+  */
+  int order = 1;
+  /// Order 2: the passes stop when no value changes by more than this (distance units).
+  FT second_order_tolerance = FT(1e-10);
+  /// Order 2: the most passes made (the statistics say how many were and the last change).
+  int max_second_order_passes = 50;
+  /*!
+  Order 2: source factoring. Near a point source the distance is not smooth (a cone), and
+  one-sided differences of it are only first-order accurate, which caps the order of the whole
+  solution. With factoring, the differences are corrected by the exact ones of
+  `T0(x) = sqrt((x - s)^T M(s)^-1 (x - s))`, the distance of the metric frozen at the source `s`
+  (additive factoring: the scheme differentiates `u - T0`, which is smooth): at each node the
+  correction of the nearest source of its label (in `T0`) is applied. Ignored with order 1.
+  */
+  bool source_factoring = true;
   /// Called after each iteration; return `false` to stop the solve.
   std::function<bool(const Fim_progress&)> progress;
   /// If not null, restricts the solve to the slots `n` with `(*region)[n] != 0` (one entry per
