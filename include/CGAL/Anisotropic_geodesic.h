@@ -55,6 +55,7 @@
 // Local update: the Hopf-Lax update of each discretization
 #include <CGAL/Anisotropic_geodesic/Local_update/Hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Local_update/Regular_grid_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Selling_update.h>
 #include <CGAL/Anisotropic_geodesic/Local_update/Triangle_mesh_hopf_lax_update.h>
 
 // Solver: the Fast Iterative Method
