@@ -11,8 +11,10 @@
 #include <CGAL/Anisotropic_geodesic/Domain/Bspline_surface.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Compound_cylinder.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Height_field_surface.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Nurbs_surface.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surfaces.h>
 
+#include <fstream>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -112,6 +114,20 @@ std::vector<std::string> split(const std::string& s, char c)
   return out;
 }
 
+// The first word of the first line that is not blank or a comment ("bspline", "nurbs", ...), empty
+// if the file cannot be read (the reader then names the file).
+std::string header_word(const std::string& file)
+{
+  std::ifstream in(file);
+  std::string line;
+  while(std::getline(in, line)) {
+    std::istringstream s(line.substr(0, line.find('#')));
+    std::string w;
+    if(s >> w) return w;
+  }
+  return "";
+}
+
 std::string names()
 {
   std::string s;
@@ -129,9 +145,17 @@ Any_surface make_surface(const std::string& option, const std::string& spec)
   if(name == "bspline") {
     if(rest.empty())
       throw Usage_error(bad_argument(option, spec, "give the control-net file: bspline:FILE"));
+    // The header names the format: a rational NURBS with its knots, or a uniform cubic net.
+    if(header_word(rest) == "nurbs") {
+      auto m = hold(AG::Nurbs_surface<T>(AG::read_nurbs_control_net<T>(rest)));
+      m->name = "bspline";
+      m->parameters = {{"file", rest}, {"format", "nurbs"}};
+      m->description = "tensor-product NURBS surface (rational, knots as in the file)";
+      return Any_surface(m);
+    }
     auto m = hold(AG::Bspline_surface<T>(AG::read_bspline_control_net<T>(rest)));
     m->name = "bspline";
-    m->parameters = {{"file", rest}};
+    m->parameters = {{"file", rest}, {"format", "uniform cubic"}};
     m->description = "tensor-product cubic B-spline surface of the control net in the file";
     return Any_surface(m);
   }
@@ -187,7 +211,8 @@ std::string surface_help()
     }
     s << "\n      " << e.description << "\n";
   }
-  s << "  bspline:FILE\n      cubic B-spline surface of a control net (format in the manual)\n";
+  s << "  bspline:FILE\n      a uniform cubic B-spline control net ('bspline 3 ...') or a NURBS surface ('nurbs ...':\n"
+       "      degrees, knots, weighted control points), format in the manual\n";
   return s.str();
 }
 
