@@ -23,6 +23,7 @@
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surface_from_point_map.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Height_field_surface.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Bspline_surface.h>
+#include <CGAL/Anisotropic_geodesic/Domain/Nurbs_surface.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Geometry_image_surface.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Implicit_surfaces.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Implicit_surface_from_functor.h>
