@@ -70,6 +70,7 @@
 
 // Path
 #include <CGAL/Anisotropic_geodesic/Path/Path_result.h>
+#include <CGAL/Anisotropic_geodesic/Path/parametric_path_to_3d.h>
 #include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path.h>
 #include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path_on_mesh.h>
 

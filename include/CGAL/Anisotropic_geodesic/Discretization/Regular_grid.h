@@ -200,6 +200,7 @@ public:
   /// The period of axis `a` (`sizes()[a] * spacing()[a]`); meaningful on periodic axes.
   FT period(int a) const { return FT(sizes_[a]) * spacing_[a]; }
 
+
   /// The number of nodes (slots that are nodes).
   std::size_t number_of_nodes() const { return number_of_nodes_; }
   /// The number of slots: node indices are below this bound.
@@ -423,16 +424,16 @@ public:
   */
   Coordinates displacement(const Coordinates& p, Node_index n) const
   {
-    Coordinates d = shortest_image(coordinates(n) - p);
+    Coordinates d = nearest_image(coordinates(n) - p);
     if(pole_axis_ >= 0) {
       // The reflected images of the node across either pole.
       const int pa = pole_axis_, az = azimuth_axis_;
-      const FT lo = origin_[pa] - spacing_[pa] / FT(2), hi = lo + period(pa);
-      for(const FT& pole : {lo, hi}) {
+      const std::pair<FT, FT> poles = pole_coordinates();
+      for(const FT& pole : {poles.first, poles.second}) {
         Coordinates x = coordinates(n);
         x[pa] = FT(2) * pole - x[pa];
         x[az] += period(az) / FT(2);
-        const Coordinates e = shortest_image(x - p);
+        const Coordinates e = nearest_image(x - p);
         if(e.squaredNorm() < d.squaredNorm()) d = e;
       }
     }
@@ -483,7 +484,7 @@ public:
       Node_index n = canonical(w_idx) ? node(w_idx) : null_node;
       if(n != null_node) {
         // The displacement to this image of the node (reflected across a pole if idx is beyond one).
-        Coordinates d = shortest_image(coordinates(idx) - p);
+        Coordinates d = nearest_image(coordinates(idx) - p);
         if(d.norm() <= radius && std::find(seen.begin(), seen.end(), n) == seen.end()) {
           seen.push_back(n);
           f(n, d);
@@ -500,6 +501,58 @@ public:
 
   /// @}
 
+  /// \name Chart Operations
+  /// A periodic axis and a pole make several coordinates stand for one point of the domain. The
+  /// solver, the interpolation and the path tracer agree on the images through these operations.
+  /// @{
+
+  /*!
+  The nearest periodic image of the displacement `d`: on every periodic axis `a` the multiple of
+  `period(a)` nearest to `d[a] / period(a)` is subtracted, so that `d[a]` lies in
+  `[-period(a) / 2, period(a) / 2]`; other axes are unchanged. For `d = q - p` it is the shortest
+  displacement from `p` to an image of `q`.
+  */
+  Coordinates nearest_image(Coordinates d) const
+  {
+    for(int a = 0; a < D; ++a)
+      if(periodic_[a]) {
+        const FT per = period(a);
+        d[a] -= per * FT(std::floor(CGAL::to_double(d[a] / per) + 0.5));
+      }
+    return d;
+  }
+
+  /*!
+  The polar coordinates of the two poles of a grid with poles: half a cell before the first node
+  and half a cell after the last one along `pole_axis()`.
+  \pre `has_poles()`
+  */
+  std::pair<FT, FT> pole_coordinates() const
+  {
+    CGAL_precondition(has_poles());
+    const FT lo = origin_[pole_axis_] - spacing_[pole_axis_] / FT(2);
+    return std::make_pair(lo, lo + period(pole_axis_));
+  }
+
+  /*!
+  Brings a point beyond a pole back into the grid's chart: its polar coordinate is reflected across
+  the pole it passed and its azimuth turns by half a period (the same point of the surface).
+  Returns whether `x` was beyond a pole; `x` is unchanged otherwise, and on a grid without poles.
+  */
+  bool reflect_across_pole(Coordinates& x) const
+  {
+    if(pole_axis_ < 0) return false;
+    const std::pair<FT, FT> poles = pole_coordinates();
+    if(x[pole_axis_] < poles.first || x[pole_axis_] > poles.second) {
+      x[pole_axis_] = FT(2) * (x[pole_axis_] < poles.first ? poles.first : poles.second) - x[pole_axis_];
+      x[azimuth_axis_] += period(azimuth_axis_) / FT(2);
+      return true;
+    }
+    return false;
+  }
+
+  /// @}
+
 private:
   Regular_grid() = default;
 
@@ -509,16 +562,6 @@ private:
   template <class K>
   struct Has_brick_filter<K, std::void_t<decltype(std::declval<const K&>().may_keep_brick(std::declval<const Grid_index&>()))>>
       : std::true_type {};
-
-  Coordinates shortest_image(Coordinates d) const
-  {
-    for(int a = 0; a < D; ++a)
-      if(periodic_[a]) {
-        const FT per = period(a);
-        d[a] -= per * FT(std::floor(CGAL::to_double(d[a] / per) + 0.5));
-      }
-    return d;
-  }
 
   Node_index slot_of(const Grid_index& idx) const
   {

@@ -12,27 +12,20 @@
 #include <CGAL/Anisotropic_geodesic/Local_update/internal/eulerian_quadratic.h>
 #include <CGAL/Anisotropic_geodesic/Local_update/internal/selling_decomposition.h>
 #include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
+#include <CGAL/Anisotropic_geodesic/internal/parallel_for.h>
 #include <CGAL/Anisotropic_geodesic/internal/symmetric_tensor.h>
 
 #include <CGAL/number_utils.h>
 #include <CGAL/tags.h>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
 
 #include <Eigen/Core>
 #include <Eigen/LU>
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <type_traits>
 #include <vector>
 
@@ -420,7 +413,8 @@ private:
     internal::resize_large(data_, nrec);
     internal::resize_large(ids_, nrec * max_vertices);
     std::vector<double> block_step(nblocks, 0.0);
-    for_each_block<ConcurrencyTag>(nblocks, [&](std::size_t b) {
+    // The exception of the smallest block that throws, whatever the threads.
+    internal::parallel_for<ConcurrencyTag>(nblocks, [&](std::size_t b) {
       std::uint32_t r = first_record[b];
       Superbase warm = internal::canonical_superbase<D>();
       double step = 0;
@@ -462,38 +456,6 @@ private:
           if(y != Discretization::null_node) rev_[fill[record_of_[y]]++] = Reverse_entry{x, std::uint8_t(i)};
         }
       }
-  }
-
-  // Calls f(b) for every block b < nb, on TBB threads with Parallel_tag; an exception is that of
-  // the smallest block that throws, as in the sequential loop.
-  template <class ConcurrencyTag, class F>
-  static void for_each_block(std::size_t nb, const F& f)
-  {
-#ifdef CGAL_LINKED_WITH_TBB
-    if constexpr(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value) {
-      std::mutex mutex;
-      std::exception_ptr error;
-      std::atomic<std::size_t> failed(nb);
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nb), [&](const tbb::blocked_range<std::size_t>& r) {
-        for(std::size_t b = r.begin(); b != r.end(); ++b) {
-          if(b > failed.load(std::memory_order_relaxed)) return;
-          try {
-            f(b);
-          } catch(...) {
-            std::lock_guard<std::mutex> lock(mutex);
-            if(b < failed.load()) {
-              failed.store(b);
-              error = std::current_exception();
-            }
-            return;
-          }
-        }
-      });
-      if(error) std::rethrow_exception(error);
-      return;
-    }
-#endif
-    for(std::size_t b = 0; b < nb; ++b) f(b);
   }
 
   // Whether every vertex of n stays in n's block (the slot arithmetic of `delta_` holds).

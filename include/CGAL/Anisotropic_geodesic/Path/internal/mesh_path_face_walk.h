@@ -14,6 +14,7 @@
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
 #include <CGAL/Anisotropic_geodesic/Path/Path_result.h>
 #include <CGAL/Anisotropic_geodesic/Path/internal/path_point_to_string.h>
+#include <CGAL/Anisotropic_geodesic/Path/internal/path_tracer_skeleton.h>
 
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -50,8 +51,7 @@ struct Mesh_path_options
 
 // The integral of sqrt(s^T M(t)^-1 s) over t in [0, 1] for M(t) = (1 - t) Ma + t Mb (M is linear
 // along a segment inside a face): composite midpoint rule, pieces doubled until two levels agree
-// to 1e-4 (at most 64 pieces); exact at the first level for a constant M. The same rule as
-// the parametric tracer's segment cost.
+// to 1e-4 (at most 64 pieces, `midpoint_segment_cost`); exact at the first level for a constant M.
 template <class FT, class Matrix, class Vector>
 FT linear_tensor_segment_cost(const Vector& s, const Matrix& ma, const Matrix& mb)
 {
@@ -59,15 +59,8 @@ FT linear_tensor_segment_cost(const Vector& s, const Matrix& ma, const Matrix& m
     const Matrix m = (FT(1) - t) * ma + t * mb;
     return dt * CGAL::sqrt((std::max)(FT(0), FT(s.dot(m.inverse() * s))));
   };
-  FT coarse = piece(FT(0.5), FT(1));
-  if((ma - mb).norm() <= FT(1e-14) * ma.norm()) return coarse;
-  for(int n = 2; n <= 64; n *= 2) {
-    FT fine(0);
-    for(int i = 0; i < n; ++i) fine += piece((FT(i) + FT(0.5)) / FT(n), FT(1) / FT(n));
-    if(CGAL::abs(fine - coarse) <= FT(1e-4) * fine) return fine;
-    coarse = fine;
-  }
-  return coarse;
+  return midpoint_segment_cost<FT>([&](int i, int n) { return piece((FT(i) + FT(0.5)) / FT(n), FT(1) / FT(n)); },
+                                   (ma - mb).norm() <= FT(1e-14) * ma.norm());
 }
 
 template <class Domain, class TensorField>
@@ -114,60 +107,36 @@ public:
     if(sources_.empty())
       throw Invalid_input("trace_anisotropic_geodesic_path_on_mesh: no source was given");
     Location loc = locate(target, "target");
-    Path_result<FT> res;
+    FT g_target(0);
     {
       const auto nodes = face_nodes(loc.first);
-      FT g(0);
       for(int i = 0; i < 3; ++i) {
         if(loc.second[i] > FT(0) && !f_.is_reached(nodes[i]))
           throw Invalid_input("trace_anisotropic_geodesic_path_on_mesh: the field is not reached at the target " +
                               path_point_to_string(target) + " (" + d_.describe(nodes[i]) +
                               " is unreached: is the target on a connected component without a source?)");
-        if(loc.second[i] > FT(0)) g += loc.second[i] * f_.value(nodes[i]);
+        if(loc.second[i] > FT(0)) g_target += loc.second[i] * f_.value(nodes[i]);
       }
-      res.g_target = g;
     }
-
+    Path_tracer_skeleton<FT, Vector, OutputIterator> path(out, o_.max_steps);
     Vector x = target;
-    *out++ = x;
-    res.number_of_points = 1;
+    path.start(target, g_target, longest_edge_cost(loc));
     auto emit = [&](const Vector& to, const Matrix& ma, const Matrix& mb) {
       const Vector s = to - x;
-      res.ag_length += linear_tensor_segment_cost<FT>(s, ma, mb);
-      res.coordinate_length += CGAL::sqrt(FT(s.squaredNorm()));
-      ++res.number_of_steps;
-      *out++ = to;
-      ++res.number_of_points;
+      path.emit(to, linear_tensor_segment_cost<FT>(s, ma, mb), CGAL::sqrt(FT(s.squaredNorm())));
       x = to;
     };
-    auto fail = [&](Path_status st, const std::string& why) {
-      res.reached = false;
-      res.status = st;
-      res.reason = why + " at " + path_point_to_string(x);
-      res.label = label_at(loc);
-      return res;
-    };
-    // A path costs about g(target); far more means it circles.
-    const FT max_cost = FT(4) * res.g_target + FT(10) * longest_edge_cost(loc);
+    auto fail = [&](Path_status st, const std::string& why) { return path.fail(st, why, x, label_at(loc)); };
+    Path_result<FT>& res = path.result();
 
     for(;;) {
       const int s = source_in_reach(loc);
       if(s >= 0) {
         const Source& src = sources_[std::size_t(s)];
-        res.label = label_at(loc);
-        res.g_at_finish = value(loc);
-        const FT before = res.ag_length;
-        emit(src.p, tensor_in_face(loc), src.m);
-        res.finish_length = res.ag_length - before;
-        res.source_index = s;
-        res.reached = true;
-        res.status = Path_status::REACHED_SOURCE;
-        return res;
+        return path.finish(s, label_at(loc), value(loc), [&] { emit(src.p, tensor_in_face(loc), src.m); });
       }
-      if(res.number_of_steps >= o_.max_steps)
-        return fail(Path_status::MAX_STEPS, "the cap of " + std::to_string(o_.max_steps) + " steps was hit");
-      if(res.ag_length > max_cost)
-        return fail(Path_status::STALLED, "the path cost exceeds 4 g(target) without reaching a source");
+      if(path.stopped(x, [&] { return label_at(loc); }))
+        return res;
 
       const int zeros = number_of_zeros(loc);
       if(zeros >= 2) {

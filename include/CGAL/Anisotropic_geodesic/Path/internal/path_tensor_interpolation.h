@@ -73,8 +73,9 @@ private:
   {
     if(!d_.has_poles()) return false;
     const int a = d_.pole_axis();
-    const FT h = d_.spacing()[a], lo = d_.origin()[a] - h / FT(2), hi = lo + FT(d_.sizes()[a]) * h;
-    return x[a] < lo + FT(2) * h || x[a] > hi - FT(2) * h;
+    const FT h = d_.spacing()[a];
+    const std::pair<FT, FT> poles = d_.pole_coordinates();
+    return x[a] < poles.first + FT(2) * h || x[a] > poles.second - FT(2) * h;
   }
 
   // (M, M^-1) of node n, computed once.
