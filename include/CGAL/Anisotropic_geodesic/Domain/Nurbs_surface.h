@@ -218,8 +218,8 @@ parametric input class of the paper (section 3: "parametric surfaces such as NUR
 The derivatives are exact: the B-spline basis and its first two derivatives by the recurrence of
 Cox and de Boor (Piegl and Tiller, The NURBS Book, algorithm A2.3), the rational quotient by the
 Leibniz rule (`A = sum w P N N`, `W = sum w N N`, `S = A / W`,
-`S_u = (A_u - W_u S) / W`, `S_uu = (A_uu - 2 W_u S_u - W_uu S) / W`, `S_uv = (A_uv - W_u S_v
-- W_v S_u - W_uv S) / W`), so that the curvatures are those of the surface up to rounding: the
+`S_u = (A_u - W_u S) / W`, `S_uu = (A_uu - 2 W_u S_u - W_uu S) / W`,
+`S_uv = (A_uv - W_u S_v - W_v S_u - W_uv S) / W`), so that the curvatures are those of the surface up to rounding: the
 exact rational sphere and torus give `1 / R`, `1 / r` and `cos v / (R + r cos v)` to about
 `1e-14`.
 
