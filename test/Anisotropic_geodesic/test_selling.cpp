@@ -682,4 +682,98 @@ TEST(SellingSolver, BadInput)
   EXPECT_TRUE(AG::grid_stencil_by_name<3>("selling").adaptive);
 }
 
+
+// ================================================================== second order
+
+// Convergence of order 2 on a variable, anisotropic metric with a closed form. In coordinates
+// y = A^-1 x the metric is isotropic with speed v(y) = 1 + g y_2 (speed growing linearly along one
+// axis, whose travel time is classical: t = acosh(1 + g^2 |y - y'|^2 / (2 v(y) v(y'))) / g), so in
+// x it is M(x) = v^2 A A^T: speed ratio 10, axes at 30 degrees, varying in magnitude (from 0.47
+// to 1.5 over the domain). Max error over the nodes with |x_a| <= 0.95 at least 0.1 from the source
+// (next to it the second neighbour of an offset lies beyond the source, not upwind, and the first-
+// order fallback leaves an error of order h on a fixed number of nodes), three grids
+// (h = 0.01, 0.005, 0.0025). Asserted: observed order >= 1.5 on both refinements. Why it can: the
+// metric is smooth, the point source is factored (the cone of the metric frozen at the source is
+// differentiated exactly, what is left, u - T0, is smooth), and the one-sided second-order
+// differences are consistent to O(h^2); first order is used only on a set of measure O(h) (the
+// border of the upwind region). Without factoring the source caps it near 1 (checked below on a
+// constant tensor). The sphere of the reference file is no good here: its max error sits on the
+// cut locus (the antipode of the source, a kink) and next to the poles, first order by nature.
+struct Linear_speed
+{
+  Mat2 A, Ainv;
+  double g = 0.15;
+  Linear_speed()
+  {
+    const double t = 30 * pi / 180;
+    Mat2 r;
+    r << std::cos(t), -std::sin(t), std::sin(t), std::cos(t);
+    A = r * Vec2(1, std::sqrt(0.1)).asDiagonal();
+    Ainv = A.inverse();
+  }
+  double v(const Vec2& x) const { return 1 + g * (Ainv * x)[1]; }
+  Mat2 operator()(const Vec2& x) const { return v(x) * v(x) * A * A.transpose(); }
+  double distance(const Vec2& x, const Vec2& z) const
+  {
+    const double d2 = (Ainv * (x - z)).squaredNorm();
+    return std::acosh(1 + g * g * d2 / (2 * v(x) * v(z))) / g;
+  }
+};
+
+TEST(SellingSecondOrder, VariableMetricConvergesAtOrderTwo)
+{
+  const Linear_speed ls;
+  const auto tf = AG::make_tensor_field<Traits, 2>(ls);
+  const Vec2 src(0.013, -0.021);  // between nodes
+  std::vector<double> e1, e2;
+  for(int n : {201, 401, 801}) {
+    const Grid2 g = cube_grid<2>(n, 1.0);
+    Fim<Grid2, decltype(tf), CGAL::Parallel_if_available_tag> fim(g, tf, AG::selling_stencil<2>());
+    fim.add_source(src);
+    for(int order : {1, 2}) {
+      AG::Fim_options<double> o;
+      o.order = order;
+      const auto f = fim.solve(o);
+      if(order == 2) {
+        EXPECT_LE(f.statistics().second_order_change, o.second_order_tolerance);
+      }
+      double worst = 0;
+      for(Grid2::Node_index k = 0; k < g.number_of_slots(); ++k) {
+        if(!g.is_node(k)) continue;
+        const Vec2 x = g.coordinates(k);
+        if(x.cwiseAbs().maxCoeff() > 0.95 || (x - src).norm() < 0.1) continue;
+        worst = (std::max)(worst, std::abs(f.value(k) - ls.distance(x, src)));
+      }
+      (order == 1 ? e1 : e2).push_back(worst);
+    }
+  }
+  const double p1 = std::log2(e2[0] / e2[1]), p2 = std::log2(e2[1] / e2[2]);
+  std::printf("linear speed: order 1 errors %.3g %.3g %.3g; order 2 errors %.3g %.3g %.3g, observed orders %.2f %.2f\n",
+              e1[0], e1[1], e1[2], e2[0], e2[1], e2[2], p1, p2);
+  EXPECT_GE(p1, 1.5);
+  EXPECT_GE(p2, 1.5);
+  EXPECT_LT(e2[2], 0.1 * e1[2]);
+}
+
+// The same on the constant tensor of speed ratio 10 at 30 degrees (interior max error over the
+// grid; coarser grids are not yet asymptotic: the offsets reach 10 cells), and without factoring
+// the point source caps the order near 1 (the reason factoring is the default).
+TEST(SellingSecondOrder, ConstantTensorOrderTwoWithFactoringOnly)
+{
+  const Mat2 M = rotated_2(30, 1, 0.01);
+  std::vector<double> f, nf;
+  for(int n : {201, 401, 801}) {
+    f.push_back(constant_solve<2>(M, n, AG::selling_stencil<2>(), 2, 0, true));
+    nf.push_back(constant_solve<2>(M, n, AG::selling_stencil<2>(), 2, 0, false));
+  }
+  const double p1 = std::log2(f[0] / f[1]), p2 = std::log2(f[1] / f[2]);
+  const double q2 = std::log2(nf[1] / nf[2]);
+  std::printf("constant 2D order 2: factored %.3g %.3g %.3g (orders %.2f %.2f); unfactored %.3g %.3g %.3g (order %.2f)\n",
+              f[0], f[1], f[2], p1, p2, nf[0], nf[1], nf[2], q2);
+  EXPECT_GE(p1, 1.5);
+  EXPECT_GE(p2, 1.5);
+  EXPECT_LT(q2, 1.5);
+  EXPECT_LT(f[2], 0.1 * nf[2]);
+}
+
 } // namespace

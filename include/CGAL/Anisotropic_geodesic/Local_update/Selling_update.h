@@ -256,6 +256,15 @@ public:
   int gather_second(Node_index n, Node_index* out) const
   {
     const Node_data& nd = data(n);
+    if(uniform_ && 2 * radius_ < Discretization::block_side / 2 && !grid_->needs_wrapping(Discretization::block_of(n)) &&
+       interior(n, 2 * radius_)) {
+      const bool full = grid_->is_full_block(Discretization::block_of(n));
+      for(int i = 0; i < 2 * nd.count; ++i) {
+        const Node_index id = Node_index(std::ptrdiff_t(n) + 2 * delta_[i]);
+        out[i] = full || grid_->is_node(id) ? id : Discretization::null_node;
+      }
+      return 2 * nd.count;
+    }
     for(int i = 0; i < 2 * nd.count; ++i) {
       std::array<int, D> o = vertex_offset(nd, i);
       for(int a = 0; a < D; ++a) o[a] *= 2;
@@ -497,11 +506,12 @@ private:
   }
 
   // Whether every vertex of n stays in n's block (the slot arithmetic of `delta_` holds).
-  bool interior(Node_index n) const
+  bool interior(Node_index n) const { return interior(n, radius_); }
+  bool interior(Node_index n, int radius) const
   {
     const auto li = Discretization::local_index(n);
     for(int a = 0; a < D; ++a)
-      if(li[a] < radius_ || li[a] >= Discretization::block_side - radius_) return false;
+      if(li[a] < radius || li[a] >= Discretization::block_side - radius) return false;
     return true;
   }
 

@@ -674,6 +674,7 @@ private:
     {
       if constexpr(Has_second_order<Local_update>::value) {
         std::vector<internal::Factoring_source<FT, Coordinates>> sources;
+        std::vector<std::pair<Node_index, FT>> reinit;
         if(opt.source_factoring)
           for(const Source& s : fim.sources_) {
             internal::Factoring_source<FT, Coordinates> f;
@@ -681,16 +682,40 @@ private:
             if(s.is_node) {
               f.point = d.coordinates(s.node);
               f.node = s.node;
+              f.dual = up.second_order_update()->dual_tensor(f.node);
             } else {
+              // The metric at the source point, interpolated from the corners of its cell: frozen
+              // at the nearest node instead, its O(h) error leaves a cone of slope O(h) in u - T0
+              // (measured: the error of order 2 stalls at 1e-5 on the linear-speed metric).
               f.point = s.point;
-              FT best = inf;
-              d.for_each_node_near(s.point, FT(0), [&](Node_index n, const Coordinates& disp) {
-                if(disp.norm() < best) { best = disp.norm(); f.node = n; }
-              });
+              constexpr int corners = 1 << Coordinates::RowsAtCompileTime;
+              Node_index nodes[corners];
+              FT w[corners];
+              Coordinates gw[corners];
+              const int nc = d.interpolation_stencil(s.point, nodes, w, gw);
+              FT sum(0), best(-1);
+              f.dual.setZero();
+              for(int c = 0; c < nc; ++c) {
+                if(nodes[c] == Discretization::null_node || !(w[c] > FT(0))) continue;
+                f.dual += w[c] * up.second_order_update()->dual_tensor(nodes[c]);
+                sum += w[c];
+                if(w[c] > best) { best = w[c]; f.node = nodes[c]; }
+              }
+              if(!(sum > FT(0))) continue;
+              f.dual /= sum;
+              // The nodes it initialised get the distance of that metric too (O(h^3) instead of
+              // O(h^2) next to the source: the error of order 2 stalled there, 9e-6 at h = 0.0025
+              // on the linear-speed metric of the tests). One label in one slot only.
+              if(single)
+                d.for_each_node_near(s.point, opt.initialization_radius, [&](Node_index n, const Coordinates& disp) {
+                  if(state[n] == FROZEN) reinit.push_back({n, FT(CGAL::sqrt(FT(disp.dot(f.dual * disp))))});
+                });
             }
-            f.dual = up.second_order_update()->dual_tensor(f.node);
             sources.push_back(f);
           }
+        // (Node sources keep their 0; the others take the smallest distance of their sources.)
+        for(const auto& r : reinit) if(cur_v[r.first] > FT(0)) cur_v[r.first] = inf;
+        for(const auto& r : reinit) if(cur_v[r.first] > FT(0) || cur_v[r.first] == inf) cur_v[r.first] = (std::min)(cur_v[r.first], r.second);
         internal::second_order_passes(*this, *up.second_order_update(), sources);
       }
     }

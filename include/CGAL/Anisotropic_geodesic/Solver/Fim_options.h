@@ -144,10 +144,15 @@ struct Fim_options
   is not a fixed point of the first-order iteration, hence the separate passes.
   */
   int order = 1;
-  /// Order 2: the passes stop when no value changes by more than this (distance units).
-  FT second_order_tolerance = FT(1e-10);
+  /// Order 2: the passes stop when no value changes by more than this (distance units). The
+  /// passes converge linearly, by a factor of about 4 each, so the remaining iteration error is
+  /// about a third of the last change: the default keeps it below the discretization error of
+  /// grids up to about 1000 cells across (measured on the linear-speed metric of `test_selling`,
+  /// speed ratio 10, h = 0.0025: max error 4.2e-6 after 12 passes; capped at 3 passes it stalls at
+  /// 2.9e-5, the error of the unconverged iteration).
+  FT second_order_tolerance = FT(1e-7);
   /// Order 2: the most passes made (the statistics say how many were and the last change).
-  int max_second_order_passes = 50;
+  int max_second_order_passes = 30;
   /*!
   Order 2: source factoring. Near a point source the distance is not smooth (a cone), and
   one-sided differences of it are only first-order accurate, which caps the order of the whole
