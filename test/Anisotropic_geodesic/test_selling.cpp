@@ -12,7 +12,7 @@
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Grid_stencil.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Parameter_grid.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surfaces.h>
 #include <CGAL/Anisotropic_geodesic/Local_update/Selling_update.h>
 #include <CGAL/Anisotropic_geodesic/Local_update/internal/selling_decomposition.h>

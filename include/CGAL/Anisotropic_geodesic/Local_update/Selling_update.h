@@ -410,7 +410,8 @@ private:
   {
     const Discretization& g = *grid_;
     const std::size_t nblocks = g.number_of_blocks();
-    std::vector<std::uint32_t> first_record(nblocks + 1, 0);
+    std::vector<std::uint32_t> first_record;
+    first_record.assign(nblocks + 1, 0);
     for(std::size_t b = 0; b < nblocks; ++b) {
       std::uint32_t count = 0;
       for(std::size_t l = 0; l < Discretization::block_size; ++l)
@@ -421,7 +422,9 @@ private:
     internal::resize_large(record_of_, g.number_of_slots());
     internal::resize_large(data_, nrec);
     internal::resize_large(ids_, nrec * max_vertices);
-    std::vector<double> block_step(nblocks, 0.0);
+    // (Filled with assign(): the sized constructor draws a false -Wfree-nonheap-object from GCC 12.)
+    std::vector<double> block_step;
+    block_step.assign(nblocks, 0.0);
     // The exception of the smallest block that throws, whatever the threads.
     internal::parallel_for<ConcurrencyTag>(nblocks, [&](std::size_t b) {
       std::uint32_t r = first_record[b];
