@@ -46,7 +46,9 @@ endif()
 
 # Sanitizers apply to every target (ours, and anything built in this tree).
 if(AG_SANITIZE)
-  set(_ag_san_flags -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # float-cast-overflow is not part of GCC's "undefined": a double too large for its integer or
+  # float type is undefined behaviour that the readers must catch first.
+  set(_ag_san_flags -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_compile_options(${_ag_san_flags})
   add_link_options(${_ag_san_flags})
   message(STATUS "Anisotropic_geodesic: sanitizers enabled (${_ag_san_flags})")
@@ -125,6 +127,11 @@ endif()
 
 if(AG_BUILD_TESTS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test/Anisotropic_geodesic/CMakeLists.txt")
   add_subdirectory(test/Anisotropic_geodesic)
+endif()
+
+# The fuzz harnesses' short run (fuzz/run_fuzzers.sh, with clang when installed).
+if(AG_BUILD_TESTS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt")
+  add_subdirectory(fuzz)
 endif()
 
 if(AG_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/benchmark/Anisotropic_geodesic/CMakeLists.txt")

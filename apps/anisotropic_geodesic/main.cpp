@@ -5,14 +5,18 @@
 
 // anisotropic_geodesic: the command line of the Anisotropic_geodesic package.
 // main() only dispatches to a subcommand and turns errors into one line on stderr:
-// bad arguments and input the library rejects exit with status 2, other failures with 1.
+// bad arguments and input the library rejects exit with status 2, a resource limit (the
+// estimate above --max-memory, or memory exhausted) with 3, other failures with 1. Library chatter
+// on descriptor 2 is silenced (commands/diagnostics.h), so that the error line is the only one.
 
 #include "commands/cli_error.h"
 #include "commands/commands.h"
+#include "commands/diagnostics.h"
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 
 #include <algorithm>
+#include <new>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -53,7 +57,10 @@ void print_usage(std::ostream& os)
     os << "  " << name << std::string(name.size() < 12 ? 12 - name.size() : 1, ' ') << c.summary << "\n";
   }
   os << "\n'anisotropic_geodesic <subcommand> --help' lists the options of a subcommand.\n"
-        "Errors are one line on stderr; bad arguments exit with status 2.\n";
+        "Every subcommand also takes --max-memory SIZE (bytes, or with K, M, G, T, or a percentage of the\n"
+        "physical memory; default 50%): inputs whose memory estimate exceeds it are refused.\n"
+        "Errors are one line on stderr. Exit status: 0 success, 2 bad arguments or input, 3 a resource\n"
+        "limit (--max-memory, the work limit, memory exhausted), 1 any other failure.\n";
 }
 
 // One line whatever the message holds, so that scripts can rely on it.
@@ -61,7 +68,7 @@ void report_error(const std::string& what)
 {
   std::string line = what;
   std::replace(line.begin(), line.end(), '\n', ' ');
-  std::cerr << "anisotropic_geodesic: error: " << line << std::endl;
+  ag_cli::diagnostics() << "anisotropic_geodesic: error: " << line << std::endl;
 }
 
 int dispatch(const std::vector<std::string>& argv)
@@ -87,6 +94,7 @@ int dispatch(const std::vector<std::string>& argv)
 
 int main(int argc, char** argv)
 {
+  ag_cli::silence_library_stderr();
   try {
     return dispatch(std::vector<std::string>(argv, argv + argc));
   } catch(const ag_cli::Usage_error& e) {
@@ -95,6 +103,15 @@ int main(int argc, char** argv)
   } catch(const CGAL::Anisotropic_geodesic::Invalid_input& e) {
     report_error(e.what());
     return ag_cli::exit_usage;
+  } catch(const CGAL::Anisotropic_geodesic::Resource_limit& e) {
+    const std::string what = e.what();
+    report_error(what + (what.find("memory limit") != std::string::npos ? "; raise --max-memory or reduce the input"
+                                                                          : "; reduce the input"));
+    return ag_cli::exit_resource;
+  } catch(const std::bad_alloc&) {
+    report_error("out of memory: the input needs more memory than the system gives; reduce it or lower --max-memory "
+                 "so that it is refused before it runs");
+    return ag_cli::exit_resource;
   } catch(const std::exception& e) {
     report_error(e.what());
     return ag_cli::exit_failure;

@@ -882,7 +882,7 @@ TEST(Volume_io, errors_name_file_and_value)
   AG_EXPECT_INVALID(AG::IO::read_volume_image<double>(txt), "unknown extension");
   const std::string junk = scratch_dir() + "/junk.inr";
   std::ofstream(junk) << "not an inrimage header at all";
-  AG_EXPECT_INVALID(AG::IO::read_volume_image<double>(junk), "cannot read");
+  AG_EXPECT_INVALID(AG::IO::read_volume_image<double>(junk), "not an INRIMAGE-4 file");
   // A 2D INRIMAGE (one plane) is not a volume.
   _image* im = _createImage(6, 5, 1, 1, 1.0, 1.0, 1.0, 1, WK_FIXED, SGN_UNSIGNED);
   const std::string flat = scratch_dir() + "/flat.inr";

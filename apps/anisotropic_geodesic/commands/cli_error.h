@@ -18,6 +18,8 @@ namespace ag_cli {
 constexpr int exit_usage = 2;
 /// Exit status for a failure that is not the user's input (for instance a full disk).
 constexpr int exit_failure = 1;
+/// Exit status for a resource limit: an estimate above --max-memory or the work limit, or memory exhausted.
+constexpr int exit_resource = 3;
 
 /// A bad command-line argument; the message names the argument and the bad value.
 class Usage_error : public std::runtime_error

@@ -8,7 +8,12 @@
 #include "commands/cli_error.h"
 #include "commands/parse_arguments.h"
 
+#include <CGAL/Anisotropic_geodesic/Resource_limits.h>
+
+
 namespace ag_cli {
+
+namespace AG = CGAL::Anisotropic_geodesic;
 
 po::options_description solver_options()
 {
@@ -58,8 +63,20 @@ Solver_settings read_solver_settings(const po::variables_map& vm, int dimension)
   return s;
 }
 
-po::variables_map parse_options(const std::vector<std::string>& args, const po::options_description& desc)
+po::options_description limit_options()
 {
+  po::options_description d("Limits");
+  d.add_options()
+    ("max-memory", po::value<std::string>(), "refuse inputs whose memory estimate exceeds SIZE: bytes, or with "
+                                             "K, M, G, T, or a percentage of the physical memory (default 50%)");
+  return d;
+}
+
+po::variables_map parse_options(const std::vector<std::string>& args, const po::options_description& subcommand)
+{
+  po::options_description desc;
+  desc.add(subcommand);
+  if(!subcommand.find_nothrow("max-memory", false)) desc.add(limit_options());
   po::variables_map vm;
   try {
     // No guessing: an abbreviated option would silently change meaning when options are added.
@@ -73,7 +90,19 @@ po::variables_map parse_options(const std::vector<std::string>& args, const po::
   } catch(const po::error& e) {
     throw Usage_error(e.what());
   }
+  // The limit holds for the whole run (every allocation the library estimates).
+  AG::set_memory_limit(vm.count("max-memory") ? parse_memory_size("max-memory", vm["max-memory"].as<std::string>()) : 0);
   return vm;
+}
+
+void reject_inapplicable_options(const po::variables_map& vm, std::initializer_list<const char*> names,
+                                 const std::string& domain, const std::string& why)
+{
+  for(const char* name : names) {
+    const auto it = vm.find(name);
+    if(it != vm.end() && !it->second.defaulted())
+      throw Usage_error(std::string("--") + name + " does not apply to " + domain + " (" + why + ")");
+  }
 }
 
 std::string required_option(const po::variables_map& vm, const std::string& name, const std::string& what)

@@ -17,6 +17,8 @@
 #include <boost/program_options.hpp>
 
 #include <algorithm>
+#include <initializer_list>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,9 +36,19 @@ po::options_description solver_options();
 /// Reads the options of solver_options(); `dimension` checks the stencil name early.
 Solver_settings read_solver_settings(const po::variables_map& vm, int dimension);
 
-/// Parses `args` against `desc`: unknown options, missing values, repeated single options and
-/// stray positional words are Usage_errors.
+/// --max-memory: the memory limit every subcommand takes (parse_options() adds it and applies it).
+po::options_description limit_options();
+
+/// Parses `args` against `desc` and limit_options(): unknown options, missing values, repeated
+/// single options and stray positional words are Usage_errors. Sets the library's memory limit
+/// from --max-memory (its default when not given).
 po::variables_map parse_options(const std::vector<std::string>& args, const po::options_description& desc);
+
+/// A Usage_error naming the first of `names` that was given: those options do not apply to
+/// `domain` (for instance "--delta does not apply to --plane (...)"), where silently ignoring
+/// them would report a result the user did not ask for.
+void reject_inapplicable_options(const po::variables_map& vm, std::initializer_list<const char*> names,
+                                 const std::string& domain, const std::string& why);
 
 /// The value of a required option; "missing --name" otherwise.
 std::string required_option(const po::variables_map& vm, const std::string& name, const std::string& what);

@@ -11,6 +11,7 @@
 #include "commands/commands.h"
 #include "commands/segment_command.h"
 #include "commands/common_options.h"
+#include "commands/match_summary.h"
 #include "output/output.h"
 #include "commands/parse_arguments.h"
 #include "render/surface_picture.h"
@@ -35,69 +36,12 @@ namespace {
 
 typedef AG::Shape_cluster_signature<double> Signature;
 
-/// One segmented shape: where it came from and the signatures of the clusters of one level.
-struct Shape
-{
-  std::string option;
-  std::string source;
-  std::string name;
-  int level = 0;
-  std::vector<Signature> clusters;
-};
-
-// DIR (a folder with summary.json) or the summary file itself.
-std::string summary_path(const std::string& given)
-{
-  const std::string in_dir = join_path(given, "summary.json");
-  if(std::ifstream(in_dir).good()) return in_dir;
-  return given;
-}
+// The summaries are read through checked access (commands/match_summary.cpp).
+typedef Match_shape Shape;
 
 Shape read_shape(const std::string& option, const std::string& given, int level)
 {
-  Shape s;
-  s.option = option;
-  s.source = given;
-  const std::string path = summary_path(given);
-  std::ifstream in(path);
-  if(!in) throw Usage_error(bad_argument(option, given, "no such folder with a summary.json, nor a readable file"));
-  Json j;
-  try {
-    j = Json::parse(in);
-  } catch(const std::exception& e) {
-    throw Usage_error(bad_argument(option, given, std::string("not a JSON summary: ") + e.what()));
-  }
-  if(!j.contains("segments") || !j.contains("segmentation"))
-    throw Usage_error(bad_argument(option, given, "has no segments: make it with `anisotropic_geodesic segment`"));
-  const int levels = j["segmentation"]["levels"].get<int>();
-  s.level = level < 0 ? levels - 1 : level;
-  if(s.level >= levels)
-    throw Usage_error(bad_argument("level", std::to_string(level),
-                                   "'" + given + "' has levels 0.." + std::to_string(levels - 1)));
-  s.name = j.contains("domain") && j["domain"].contains("spec") ? j["domain"]["spec"].get<std::string>() : given;
-  for(const auto& seg : j["segments"]) {
-    if(seg["level"].get<int>() != s.level) continue;
-    Signature sg;
-    sg.label = seg["label"].get<int>();
-    sg.number_of_nodes = seg["nodes"].get<std::size_t>();
-    sg.area = seg["area"].get<double>();
-    const auto& ev = seg["signature"]["eigenvalues"];
-    const auto& mean = seg["signature"]["mean"];
-    if(!ev.is_array() || ev.size() != 4 || !mean.is_array() || mean.size() != 4)
-      throw Usage_error(bad_argument(option, given, "segment " + std::to_string(sg.label) +
-                                                        " has no 4 signature eigenvalues"));
-    for(int k = 0; k < 4; ++k) {
-      if(!ev[std::size_t(k)].is_number())  // null in JSON: not finite when written
-        throw Usage_error(bad_argument(option, given, "segment " + std::to_string(sg.label) +
-                                                          " has a signature eigenvalue that is not finite"));
-      sg.eigenvalues[std::size_t(k)] = ev[std::size_t(k)].get<double>();
-      sg.mean[k] = mean[std::size_t(k)].get<double>();
-    }
-    s.clusters.push_back(sg);
-  }
-  std::sort(s.clusters.begin(), s.clusters.end(), [](const Signature& a, const Signature& b) { return a.label < b.label; });
-  if(s.clusters.empty()) throw Usage_error(bad_argument(option, given, "has no segments at level " + std::to_string(s.level)));
-  return s;
+  return read_match_shape(option, given, level);
 }
 
 po::options_description match_options()

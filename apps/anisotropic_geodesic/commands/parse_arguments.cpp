@@ -7,6 +7,9 @@
 
 #include "commands/cli_error.h"
 
+#include <CGAL/Anisotropic_geodesic/Resource_limits.h>
+
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cmath>
@@ -14,6 +17,34 @@
 #include <sstream>
 
 namespace ag_cli {
+
+namespace AG = CGAL::Anisotropic_geodesic;
+
+std::uint64_t parse_memory_size(const std::string& option, const std::string& text)
+{
+  std::string number = text;
+  double unit = 1;
+  const bool percent = !number.empty() && number.back() == '%';
+  if(percent) {
+    number.pop_back();
+  } else if(!number.empty() && std::string("kKmMgGtT").find(number.back()) != std::string::npos) {
+    const char c = char(std::toupper(static_cast<unsigned char>(number.back())));
+    unit = c == 'K' ? 1024.0 : c == 'M' ? 1048576.0 : c == 'G' ? 1073741824.0 : 1099511627776.0;
+    number.pop_back();
+  }
+  const double v = parse_number(option, number);
+  if(!(v > 0)) throw Usage_error(bad_argument(option, text, "the memory limit must be positive"));
+  double bytes = v * unit;
+  if(percent) {
+    const std::uint64_t physical = AG::physical_memory();
+    if(physical == 0) throw Usage_error(bad_argument(option, text, "the physical memory is unknown here: give bytes"));
+    if(v > 100) throw Usage_error(bad_argument(option, text, "a percentage of the physical memory is at most 100%"));
+    bytes = double(physical) * v / 100;
+  }
+  if(!(bytes >= 1 && bytes < 1.8e19)) throw Usage_error(bad_argument(option, text, "out of range"));
+  return std::uint64_t(bytes);
+}
+
 
 namespace {
 

@@ -11,6 +11,7 @@
 #define AG_CLI_PARSE_ARGUMENTS_H
 
 #include <array>
+#include <cstdint>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -35,6 +36,10 @@ double parse_number(const std::string& option, const std::string& text);
 
 /// A non-negative integer that fits an int.
 int parse_count(const std::string& option, const std::string& text);
+
+/// A memory size: bytes ("1e9"), with a binary unit ("512M", "4G": K, M, G, T) or a percentage of
+/// the physical memory ("25%").
+std::uint64_t parse_memory_size(const std::string& option, const std::string& text);
 
 /// A comma-separated list of finite numbers.
 std::vector<double> parse_numbers(const std::string& option, const std::string& text);

@@ -163,6 +163,8 @@ Json segmentation_json(int levels, const AG::Shape_cluster_options<double>& opti
   Json eps = Json::array();
   for(double e : options.epsilons) eps.push_back(e);
   return {{"levels", levels},
+          {"levels_requested", options.epsilons.empty() ? options.number_of_levels : int(options.epsilons.size())},
+          {"saturated_levels", statistics.saturated_levels},
           {"epsilons", eps},
           {"radius", radius_name(options.radius)},
           {"fraction", options.fraction},
@@ -332,6 +334,10 @@ int run_segment(const Invocation& in)
   for(const auto& l : s["segmentation"]["per_level"]) std::cout << " " << l["clusters"];
   std::cout << " clusters, " << s["segmentation"]["statistics"]["solves"] << " solves, "
             << s["timings"]["segment_seconds"].get<double>() << " s\n";
+  if(s["segmentation"]["saturated_levels"].get<int>() > 0)
+    std::cout << "segment: the levels saturate: level " << s["segmentation"]["levels"]
+              << " would split no cluster, so the last " << s["segmentation"]["saturated_levels"]
+              << " requested level(s) were not computed\n";
   for(const auto& f : s["files"]) std::cout << "wrote " << join_path(out.directory, f.get<std::string>()) << "\n";
   return 0;
 }

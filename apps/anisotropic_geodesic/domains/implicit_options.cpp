@@ -46,6 +46,8 @@ bool has_implicit_domain(const po::variables_map& vm) { return vm.count("implici
 Implicit_problem read_implicit_problem(const po::variables_map& vm)
 {
   Implicit_problem p;
+  reject_inapplicable_options(vm, {"extent", "periodic", "subdivide", "view", "up"}, "--implicit / --volume",
+                              "the band follows the surface's bounding box, not an extent");
   if(vm.count("implicit") && vm.count("volume"))
     throw Usage_error("--implicit and --volume exclude each other: give one domain");
   if(vm.count("implicit")) p.implicit_spec = vm["implicit"].as<std::string>();
@@ -56,6 +58,7 @@ Implicit_problem read_implicit_problem(const po::variables_map& vm)
   } else if(vm.count("iso")) {
     throw Usage_error("--iso goes with --volume FILE");
   }
+  if(vm.count("smoothing") && !vm.count("volume")) throw Usage_error("--smoothing goes with --volume FILE");
   if(vm.count("smoothing")) {
     p.smoothing = parse_number("smoothing", vm["smoothing"].as<std::string>());
     if(p.smoothing < 0) throw Usage_error(bad_argument("smoothing", vm["smoothing"].as<std::string>(), "must be >= 0"));

@@ -13,11 +13,12 @@
 #include "run/solve.h"
 #include "run/solver_output.h"
 
+#include <CGAL/Anisotropic_geodesic/IO/read_triangle_mesh.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_ply.h>
+#include <CGAL/Anisotropic_geodesic/Resource_limits.h>
 #include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path_on_mesh.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 
-#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/subdivision_method_3.h>
@@ -60,25 +61,20 @@ Loaded_mesh::Loaded_mesh(const std::string& file, int subdivisions) : file_(file
 {
   std::error_code ec;
   if(!std::filesystem::is_regular_file(file, ec)) throw Usage_error(mesh_error(file, "no such file"));
-  bool ok = false;
   try {
-    ok = CGAL::IO::read_polygon_mesh(file, mesh_, CGAL::parameters::verbose(false));
-  } catch(const std::exception& e) {
-    throw Usage_error(mesh_error(file, std::string("cannot read the mesh: ") + e.what()));
+    // Read as a checked polygon soup, then built: no bad index reaches CGAL::Euler::add_face.
+    AG::IO::read_triangle_mesh(file, mesh_);
+  } catch(const AG::Invalid_input& e) {
+    throw Usage_error(mesh_error(file, e.what()));
   }
-  if(!ok)
-    throw Usage_error(mesh_error(file, "cannot read a polygon mesh from it (formats: OFF, PLY, OBJ, STL, ...; "
-                                       "the polygons must form an orientable surface)"));
-  if(mesh_.number_of_faces() == 0) throw Usage_error(mesh_error(file, "the mesh has no face"));
   mesh_.collect_garbage();  // vertex i of the file is index i
-  for(auto f : mesh_.faces()) {
-    const std::size_t deg = CGAL::halfedges_around_face(mesh_.halfedge(f), mesh_).size();
-    if(deg != 3) {
-      std::ostringstream s;
-      s << "face " << std::size_t(f) << " has " << deg << " vertices; only triangle meshes are supported "
-        << "(triangulate it first, for instance with CGAL::Polygon_mesh_processing::triangulate_faces)";
-      throw Usage_error(mesh_error(file, s.str()));
-    }
+  if(subdivisions > 0) {
+    // Each Loop subdivision multiplies the faces by 4: estimated before it runs (a Surface_mesh
+    // face with its halfedges, vertices and the solve's per-vertex data: about 400 bytes).
+    const double faces = double(mesh_.number_of_faces()) * std::pow(4.0, subdivisions);
+    std::ostringstream what;
+    what << "--subdivide " << subdivisions << " of " << mesh_.number_of_faces() << " faces (" << faces << " faces)";
+    AG::internal::check_memory_estimate(what.str(), faces * 400.0);
   }
   if(subdivisions > 0)
     CGAL::Subdivision_method_3::Loop_subdivision(mesh_, CGAL::parameters::number_of_iterations(subdivisions));

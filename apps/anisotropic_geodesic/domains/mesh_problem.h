@@ -120,7 +120,7 @@ class Loaded_mesh
 {
 public:
   /*!
-  Reads `file` (OFF, PLY, OBJ, STL, ... as `CGAL::IO::read_polygon_mesh()` does), applies
+  Reads `file` (OFF, PLY, OBJ through `AG::IO::read_triangle_mesh()`, which checks every index), applies
   `subdivisions` Loop subdivisions, and checks that it is a triangle mesh the solver accepts.
   Throws Usage_error naming `--mesh` and the file: unreadable or empty file, non-triangle faces,
   and what `Triangle_mesh_domain` rejects (non-manifold or isolated vertices, degenerate faces).

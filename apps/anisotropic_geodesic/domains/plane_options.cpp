@@ -18,6 +18,9 @@ namespace ag_cli {
 Plane_problem read_plane_problem(const po::variables_map& vm)
 {
   Plane_problem p;
+  reject_inapplicable_options(vm, {"delta", "delta-relative", "compare", "subdivide", "view", "up", "iso", "band",
+                                   "smoothing", "target", "direction"},
+                              "--plane", "the plane takes a constant metric, on a grid");
   p.sizes = parse_grid_sizes("grid", required_option(vm, "grid", "give the grid size, for instance --grid 101x101"));
   p.dimension = int(p.sizes.size());
   p.extent = parse_extent("extent", option_or(vm, "extent", "-1,1"), p.dimension);

@@ -84,7 +84,7 @@ const std::vector<Entry>& entries()
        return x[3] != 0 ? hold(AG::Compound_cylinder<T>(x[0], x[1], x[2], x[3]))
                        : hold(AG::Compound_cylinder<T>(x[0], x[1], x[2]));
      }},
-    {"ellipsoid", {{"a", 2}, {"b", 1.5}, {"c", 1}}, "S(theta, phi) = (a sin theta cos phi, b sin theta sin phi, c cos theta)",
+    {"ellipsoid", {{"a", 2}, {"b", 1.5}, {"c", 1}}, "S(u, v) = (a cos v cos u, b cos v sin u, c sin v); staggered grid with poles at v = +-pi/2",
      [](const std::vector<double>& x) { return hold(AG::Ellipsoid<T>(x[0], x[1], x[2])); }},
     {"paraboloid", {{"u0", -1}, {"u1", 1}, {"v0", -1}, {"v1", 1}}, "hyperbolic paraboloid S(u, v) = (u, v, u v)",
      [](const std::vector<double>& x) { return hold(AG::Hyperbolic_paraboloid<T>(x[0], x[1], x[2], x[3])); }},

@@ -85,6 +85,8 @@ Surface_metric_spec read_surface_metric(const po::variables_map& vm, const std::
 Surface_problem read_surface_problem(const po::variables_map& vm)
 {
   const std::string spec = vm["surface"].as<std::string>();
+  reject_inapplicable_options(vm, {"extent", "periodic", "subdivide", "view", "up", "iso", "band", "smoothing"},
+                              "--surface", "the parameter domain and periodicity are the surface's own");
   Surface_problem p(make_surface("surface", spec));
   p.surface_spec = spec;
   p.grid = read_surface_grid(vm);

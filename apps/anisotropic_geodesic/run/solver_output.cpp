@@ -5,6 +5,8 @@
 
 #include "run/solver_output.h"
 
+#include "commands/diagnostics.h"
+
 #include <iostream>
 #include <memory>
 
@@ -32,7 +34,7 @@ AG::Fim_options<double> make_options(const Solver_settings& s)
     o.progress = [last](const AG::Fim_progress& pr) {
       if(seconds_since(*last) >= 0.5) {
         *last = std::chrono::steady_clock::now();
-        std::cerr << "anisotropic_geodesic: iteration " << pr.iterations << ", " << pr.active_blocks
+        diagnostics() << "anisotropic_geodesic: iteration " << pr.iterations << ", " << pr.active_blocks
                   << " active blocks, " << pr.node_updates << " node updates\n";
       }
       return true;

@@ -29,6 +29,23 @@ public:
   explicit Invalid_input(const std::string& what) : std::invalid_argument(what) {}
 };
 
+/*!
+\ingroup PkgAnisotropicGeodesicRef
+
+\brief Thrown instead of allocating or starting a loop whose size the input sets when its
+estimate exceeds the limits of `Resource_limits.h` (`memory_limit()`, `work_limit()`): a grid of
+10^10 nodes, a volume header announcing 10^12 voxels, a smoothing kernel wider than the image.
+
+The message names the input that sets the size, the estimate and the limit, so that `what()` can
+be shown to a user as is. Nothing has been allocated when it is thrown.
+*/
+class Resource_limit : public std::runtime_error
+{
+public:
+  /// Constructs the exception with the message `what`.
+  explicit Resource_limit(const std::string& what) : std::runtime_error(what) {}
+};
+
 } // namespace Anisotropic_geodesic
 } // namespace CGAL
 

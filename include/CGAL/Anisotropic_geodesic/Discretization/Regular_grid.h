@@ -7,6 +7,7 @@
 #define CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_REGULAR_GRID_H
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/Resource_limits.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
@@ -113,8 +114,11 @@ public:
   whose node `(0, ..., 0)` is at `origin`.
 
   \throws Invalid_input if a size is below 2 (below 3 on a periodic axis), a spacing is not
-  finite and positive, an origin coordinate is not finite, or the grid is too large for
-  32-bit node indices.
+  finite and positive, a spacing or extent is outside `[1e-100, 1e100]`, an origin coordinate
+  is not finite, or the grid is too large for 32-bit node indices.
+  \throws Resource_limit before allocating if a solve on the grid would need more than
+  `memory_limit()` (`solve_bytes_per_node()` bytes per node; for a node subset, per node kept,
+  checked as they are kept) or its bricks to visit exceed `work_limit()`.
   */
   Regular_grid(const Grid_index& sizes, const std::array<FT, D>& spacing,
                const Coordinates& origin,
@@ -537,6 +541,33 @@ private:
     return present_[n] ? n : null_node;
   }
 
+  // Before anything is allocated: the box's bricks are visited (the work) and get a directory
+  // entry; a full grid keeps every node, whose solve needs about solve_bytes_per_node() bytes each.
+  // In doubles: no product of the sizes overflows.
+  void check_resources(bool subset) const
+  {
+    double nodes = 1, bricks = 1;
+    std::ostringstream what;
+    what << "Regular_grid of ";
+    for(int a = 0; a < D; ++a) {
+      nodes *= double(sizes_[a]);
+      bricks *= std::ceil(double(sizes_[a]) / double(block_side));
+      what << (a ? " x " : "") << sizes_[a];
+    }
+    what << " nodes";
+    internal::check_work_estimate(what.str(), subset ? bricks : nodes);
+    internal::check_memory_estimate(what.str(), subset ? bricks * 4 : nodes * solve_bytes_per_node());
+  }
+
+public:
+  /// \cond SKIP_IN_MANUAL
+  // The memory of a solve per node: the grid's slots, the distances, labels, states, metric
+  // tensors and update records (about 200 bytes per node in 2D and 300 in 3D, measured as the
+  // maximum resident size of the command line on 2000^2 and 160^3 grids, rounded up).
+  static constexpr double solve_bytes_per_node() { return D == 2 ? 200.0 : 300.0; }
+  /// \endcond
+
+private:
   template <class Keep>
   void init(const Grid_index& sizes, const std::array<FT, D>& spacing, const Coordinates& origin,
             const std::array<bool, D>& periodic, const Keep& keep)
@@ -561,6 +592,16 @@ private:
           << "; it must be finite and positive";
         throw Invalid_input(s.str());
       }
+      // The local updates square lengths and tensors: an extent of 1e300 would overflow them into
+      // a "converged" solve that reaches one node. Lengths from 1e-100 to 1e100 keep every square
+      // and product of the updates finite and normal.
+      const double length = h * double(sizes_[a]);
+      if(!(h >= 1e-100 && length <= 1e100)) {
+        std::ostringstream s;
+        s << "Regular_grid: spacing " << h << " along axis " << a << " (extent " << length
+          << ") is outside the supported range [1e-100, 1e100]; rescale the coordinates";
+        throw Invalid_input(s.str());
+      }
       if(!std::isfinite(CGAL::to_double(origin_[a]))) {
         std::ostringstream s;
         s << "Regular_grid: origin coordinate " << a << " is " << CGAL::to_double(origin_[a]);
@@ -569,6 +610,7 @@ private:
       nbricks_[a] = (sizes_[a] + block_side - 1) >> block_bits;
       total_bricks *= std::size_t(nbricks_[a]);
     }
+    check_resources(Has_brick_filter<Keep>::value);
     directory_.assign(total_bricks, -1);
     brick_origin_.clear();
     full_.clear();
@@ -611,7 +653,13 @@ private:
       wrap_.push_back(wrap ? 1 : 0);
       present_.insert(present_.end(), mask.begin(), mask.end());
       number_of_nodes_ += count;
+      // A subset's solve: checked as its slots grow (a brick's worth at a time), before they are too many.
+      if((brick_origin_.size() & 1023) == 0)
+        internal::check_memory_estimate("Regular_grid: the " + std::to_string(number_of_nodes_) + " nodes kept so far",
+                                        double(present_.size()) * solve_bytes_per_node());
     }
+    internal::check_memory_estimate("Regular_grid of " + std::to_string(number_of_nodes_) + " nodes",
+                                    double(present_.size()) * solve_bytes_per_node());
     // Adjacent blocks, for the fast neighbour look-up of the local updates.
     neighbor_blocks_.assign(brick_origin_.size() * codes, -1);
     for(std::size_t b = 0; b < brick_origin_.size(); ++b)

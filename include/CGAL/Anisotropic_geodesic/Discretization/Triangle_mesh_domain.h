@@ -416,7 +416,10 @@ private:
       const bool collinear = a == b || b == c || a == c ||
                              Mesh_kernel().collinear_3_object()(get(vpm_, a), get(vpm_, b), get(vpm_, c));
       const Coordinates xa = position(a), xb = position(b), xc = position(c);
-      if(collinear || !((xb - xa).cross(xc - xa).squaredNorm() > FT(0)))
+      // Relative to the triangle's size, so that units do not matter: a mesh scaled by 1e-80
+      // has cross products whose squares underflow to 0 though its triangles are fine.
+      const FT scale = (std::max)((xb - xa).cwiseAbs().maxCoeff(), (xc - xa).cwiseAbs().maxCoeff());
+      if(collinear || !(scale > FT(0)) || !(((xb - xa) / scale).cross((xc - xa) / scale).squaredNorm() > FT(0)))
         throw Invalid_input("Triangle_mesh_domain: " + face_name(f) + " is degenerate (zero area)");
     }
 

@@ -10,6 +10,7 @@
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/IO/Volume_image.h>
+#include <CGAL/Anisotropic_geodesic/Resource_limits.h>
 #include <CGAL/Anisotropic_geodesic/internal/cubic_bspline.h>
 #include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
 
@@ -130,6 +131,8 @@ public:
   or not strictly inside the range of the voxel values (the surface would be empty), or
   `options.smoothing_sigma` is negative or not finite. The messages name the image's
   `source()`.
+  \throws Resource_limit if the coefficients exceed `memory_limit()` or the smoothing's taps
+  (the voxels times \f$ 2 \lceil 4\sigma/h \rceil + 1 \f$ per axis) exceed `work_limit()`.
   */
   template <class ImageFT, class Value>
   Bspline_volume_oracle(const Volume_image<ImageFT, Value>& image, FT iso,
@@ -161,6 +164,7 @@ public:
       os << who << ": smoothing_sigma must be finite and >= 0, got " << options.smoothing_sigma;
       throw Invalid_input(os.str());
     }
+    check_resources(who, image, options);
     sign_ = options.inside_is_above_iso ? 1.0 : -1.0;
     iso_ = sign_ * c;
 
@@ -439,6 +443,29 @@ public:
   /// @}
 
 private:
+  // The coefficient arrays, and the taps of the smoothing (4 sigma / h voxels on each side along
+  // every axis: sigma = 1e10 is 10^10 taps per voxel, refused here rather than overflowing the
+  // radius or running for days).
+  template <class ImageFT, class Value>
+  static void check_resources(const std::string& who, const Volume_image<ImageFT, Value>& image,
+                              const Bspline_volume_options& options)
+  {
+    const double voxels = double(image.size());
+    const double padded = double(image.dimensions()[0] + 2) * double(image.dimensions()[1] + 2) * double(image.dimensions()[2] + 2);
+    internal::check_memory_estimate(who + ": the spline coefficients", padded * (sizeof(Coefficient) + sizeof(double)));
+    if(!(options.smoothing_sigma > 0)) return;
+    for(int a = 0; a < 3; ++a) {
+      const double radius = std::ceil(4.0 * options.smoothing_sigma / CGAL::to_double(image.spacing()[a]));
+      std::ostringstream os;
+      os.precision(6);
+      os << who << ": Gaussian smoothing with smoothing_sigma = " << options.smoothing_sigma << " (a kernel of "
+         << 2 * radius + 1 << " taps along axis " << a << ", whose image has " << image.dimensions()[std::size_t(a)]
+         << " voxels)";
+      internal::check_memory_estimate(os.str(), (2 * radius + 1) * sizeof(double) * 64);
+      internal::check_work_estimate(os.str(), voxels * (2 * radius + 1));
+    }
+  }
+
   template <class ImageFT, class Value>
   void build_coefficients(const Volume_image<ImageFT, Value>& image)
   {

@@ -382,6 +382,11 @@ public:
   /// The semi-axis along `z`.
   FT c() const { return c_; }
 
+  /// `true` for `axis` 1: `v = -pi/2` and `v = pi/2` are poles, where `G` is singular. A grid
+  /// from `make_parameter_grid()` is then staggered, half a cell away from them, and linked
+  /// across them (a grid through the poles was refused: "G is singular").
+  bool has_poles(int axis) const { return axis == 1; }
+
   /// The jet at `(u, v)`. Constant time.
   Jet jet(const FT& u, const FT& v) const
   {

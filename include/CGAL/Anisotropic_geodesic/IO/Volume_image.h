@@ -9,6 +9,7 @@
 #include <CGAL/number_utils.h>
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/Resource_limits.h>
 #include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
 
 #include <Eigen/Core>
@@ -81,12 +82,14 @@ public:
   `origin` of voxel `(0,0,0)` and direction cosines `direction`.
   \throws Invalid_input if a dimension is zero, the voxel count overflows, a spacing is not
   positive and finite, the origin is not finite, or `direction` is singular or not finite.
+  \throws Resource_limit if the voxels exceed `memory_limit()`.
   */
   Volume_image(const Dimensions& dims, const Vector& spacing, const Vector& origin = Vector::Zero(),
                const Matrix& direction = Matrix::Identity(), Value fill = Value(0))
     : dims_(dims), spacing_(spacing), origin_(origin), direction_(direction)
   {
     validate_geometry();
+    internal::check_memory_estimate("Volume_image", double(dims_[0]) * double(dims_[1]) * double(dims_[2]) * sizeof(Value));
     internal::assign_large(values_, dims_[0] * dims_[1] * dims_[2], fill);
   }
 

@@ -8,6 +8,7 @@
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/IO/Volume_image.h>
+#include <CGAL/Anisotropic_geodesic/IO/internal/volume_file_checks.h>
 
 #include <CGAL/Image_3.h>
 #include <CGAL/ImageIO.h>
@@ -17,6 +18,8 @@
 #endif
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -31,19 +34,9 @@ namespace Anisotropic_geodesic {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-inline bool ends_with_ci(const std::string& s, const std::string& suffix)
-{
-  if(s.size() < suffix.size()) return false;
-  for(std::size_t i = 0; i < suffix.size(); ++i)
-    if(std::tolower(static_cast<unsigned char>(s[s.size() - suffix.size() + i])) !=
-       std::tolower(static_cast<unsigned char>(suffix[i])))
-      return false;
-  return true;
-}
-
 [[noreturn]] inline void volume_error(const std::string& path, const std::string& what)
 {
-  throw Invalid_input("read_volume_image('" + path + "'): " + what);
+  volume_file_error(path, what);
 }
 
 template <class FT, class Value>
@@ -62,12 +55,19 @@ Volume_image<FT, Value> make_volume_image(const std::string& path,
   }
 }
 
+// A voxel must be finite and, converted, still finite: 1e300 is a double but no float.
 template <class Value>
 void check_finite_value(const std::string& path, double v, std::size_t index)
 {
   if(!std::isfinite(v)) {
     std::ostringstream os;
     os << "voxel " << index << " is not finite (" << v << ")";
+    volume_error(path, os.str());
+  }
+  if(std::numeric_limits<Value>::is_specialized && std::abs(v) > double(std::numeric_limits<Value>::max())) {
+    std::ostringstream os;
+    os << "voxel " << index << " = " << v << " does not fit the voxel type (largest " << double(std::numeric_limits<Value>::max())
+       << ")";
     volume_error(path, os.str());
   }
 }
@@ -81,6 +81,10 @@ Volume_image<FT, Value> read_with_image_3(const std::string& path)
   if(ends_with_ci(path, ".gz"))
     volume_error(path, "compressed images need CGAL_ImageIO with zlib (CGAL_USE_ZLIB is not defined)");
 #endif
+  // CGAL_ImageIO allocates what the header announces and reads in one call: check the header
+  // against the data present first.
+  if(ends_with_ci(path, ".inr") || ends_with_ci(path, ".inr.gz")) check_inrimage_file(path);
+  else check_analyze_files(path);
   CGAL::Image_3 in;
   if(!in.read(path)) volume_error(path, "CGAL::Image_3 cannot read the file (missing, unreadable or corrupt)");
   const _image* im = in.image();
@@ -130,6 +134,28 @@ inline double nifti_voxel(const void* data, std::size_t i)
   return static_cast<double>(static_cast<const T*>(data)[i]);
 }
 
+// The dimensions, voxel size and data offset of the header against the bytes of the file.
+inline void check_nifti_header(const std::string& path, const nifti_image& nim)
+{
+  std::array<double, 4> dims{{1, 1, 1, 1}};
+  for(int d = 1; d <= 7 && d <= nim.dim[0]; ++d) {
+    if(nim.dim[d] < 1)
+      volume_error(path, "header field dim[" + std::to_string(d) + "] = " + std::to_string(nim.dim[d]) + " is not positive");
+    dims[std::size_t(std::min(d - 1, 3))] *= double(nim.dim[d]);
+  }
+  if(nim.dim[0] < 1 || nim.dim[0] > 7)
+    volume_error(path, "header field dim[0] = " + std::to_string(nim.dim[0]) + " is not between 1 and 7");
+  if(nim.nbyper <= 0 || nim.nbyper > 32)
+    volume_error(path, "header field bitpix gives " + std::to_string(nim.nbyper) + " bytes per voxel");
+  if(!(nim.iname_offset >= 0))
+    volume_error(path, "header field vox_offset = " + std::to_string(nim.iname_offset) + " is negative");
+  const std::string data = nim.iname != nullptr ? std::string(nim.iname) : path;
+  std::uint64_t present = 0;
+  (void)read_volume_file_prefix(data, 0, present);
+  check_volume_data_present(path, data == path ? "the file" : data, dims, double(nim.nbyper),
+                            double(nim.iname_offset), present, "dim[1..7] and vox_offset");
+}
+
 template <class FT, class Value>
 Volume_image<FT, Value> read_with_nifti(const std::string& path)
 {
@@ -139,8 +165,17 @@ Volume_image<FT, Value> read_with_nifti(const std::string& path)
     if(!probe) volume_error(path, "cannot open the file");
   }
   nifti_set_debug_level(0); // our exception carries the message
-  std::unique_ptr<nifti_image, void (*)(nifti_image*)> nim(nifti_image_read(path.c_str(), 1), &nifti_image_free);
-  if(!nim || nim->data == nullptr) volume_error(path, "libnifti cannot read the file (not NIfTI-1 or corrupt)");
+  if(ends_with_ci(path, ".gz")) {  // a corrupt stream is named as such, not as a bad header
+    std::uint64_t decompressed = 0;
+    (void)read_volume_file_prefix(path, 0, decompressed);
+  }
+  // The header alone first: its sizes are checked against the data present before libnifti
+  // allocates and reads them (it reads a truncated file as complete, the rest zeros).
+  std::unique_ptr<nifti_image, void (*)(nifti_image*)> nim(nifti_image_read(path.c_str(), 0), &nifti_image_free);
+  if(!nim) volume_error(path, "libnifti cannot read the file (not NIfTI-1 or corrupt)");
+  check_nifti_header(path, *nim);
+  if(nifti_image_load(nim.get()) != 0 || nim->data == nullptr)
+    volume_error(path, "libnifti cannot read the voxels (not NIfTI-1 or corrupt)");
   // dim[0] is the number of dimensions; trailing dimensions of size 1 are harmless.
   for(int d = 4; d <= nim->dim[0] && d <= 7; ++d)
     if(nim->dim[d] > 1) {
@@ -184,8 +219,14 @@ Volume_image<FT, Value> read_with_nifti(const std::string& path)
   Image img = make_volume_image<FT, Value>(path, dims, spacing, origin, direction);
 
   // Stored value * scl_slope + scl_inter when scl_slope is set (NIfTI-1 standard).
-  const bool scaled = nim->scl_slope != 0 && std::isfinite(nim->scl_slope);
-  const double slope = scaled ? nim->scl_slope : 1.0, inter = scaled && std::isfinite(nim->scl_inter) ? nim->scl_inter : 0.0;
+  // A non-finite scale is an error, not "no scaling": it would make every voxel infinite.
+  if(!std::isfinite(nim->scl_slope) || !std::isfinite(nim->scl_inter)) {
+    std::ostringstream os;
+    os << "header fields scl_slope = " << nim->scl_slope << " and scl_inter = " << nim->scl_inter << " must be finite";
+    volume_error(path, os.str());
+  }
+  const bool scaled = nim->scl_slope != 0;
+  const double slope = scaled ? nim->scl_slope : 1.0, inter = scaled ? nim->scl_inter : 0.0;
   const std::size_t n = img.size();
   double (*get)(const void*, std::size_t) = nullptr;
   switch(nim->datatype) {

@@ -66,8 +66,9 @@ Time: linear in the number of vertices times the neighbourhood size.
 
 \tparam Domain a `Triangle_mesh_domain`
 \returns the curvatures indexed by node (slot) of `d`
-\throws Invalid_input if `rings` < 1, `radius` is negative or not finite, or a vertex belongs to
-a connected component of fewer than 6 vertices.
+\throws Invalid_input if `rings` < 1, `radius` is negative or not finite, a vertex belongs to
+a connected component of fewer than 6 vertices, or `rings` reach past the whole component of a
+vertex (the message gives the largest number of rings that does not).
 */
 template <class Domain>
 std::vector<Mesh_principal_curvatures<typename Domain::FT>>
@@ -114,6 +115,15 @@ compute_mesh_principal_curvatures(const Domain& d, int rings = 2, typename Domai
       const bool grew = hood.size() > end;
       const bool enough = hood.size() >= 6 && (radius > FT(0) ? !grew : ring >= rings);
       if(enough) break;
+      if(!grew && hood.size() >= 6) {
+        // (Only with rings: a radius stops when the neighbourhood stops growing.) A neighbourhood
+        // past the whole component is not a local fit: the rings are too many, not the mesh too small.
+        std::ostringstream s;
+        s << "compute_mesh_principal_curvatures: rings = " << rings << " reaches past the whole connected component of "
+          << d.describe(n) << " (" << hood.size() << " vertices, all within " << ring - 1
+          << " rings): give at most " << ring - 1 << " rings";
+        throw Invalid_input(s.str());
+      }
       if(!grew) {
         std::ostringstream s;
         s << "compute_mesh_principal_curvatures: " << d.describe(n)

@@ -108,6 +108,10 @@ struct Shape_cluster_statistics
   std::size_t node_visits = 0;
   /// Wall-clock seconds (tensor preparation excluded).
   double seconds = 0;
+  /// With the default radius, the levels requested but not computed because they saturated:
+  /// a level that splits no cluster of the level above would be repeated identically by every
+  /// further level (each region and its radius are the same), so the refinement stops there.
+  int saturated_levels = 0;
 };
 
 /*!
@@ -322,7 +326,10 @@ One level over a region (the whole domain, or one cluster of the level above):
    seed taken first).
 
 The levels refine: level `l + 1` repeats this inside every cluster of level `l`, with radius
-`epsilons[l + 1]` or the default radius computed inside the cluster.
+`epsilons[l + 1]` or the default radius computed inside the cluster. With the default radius,
+a level that splits no cluster would be repeated identically by every further level: the
+refinement stops there (fewer levels than `number_of_levels`; `statistics().saturated_levels`
+counts those not computed).
 
 The tensors are evaluated once, in the constructor; every solve reuses them. Each solve costs the
 nodes its front visits plus a linear pass over the slots (the solver's state arrays).
@@ -425,6 +432,11 @@ public:
       for(std::size_t r = 0; r < regions.size(); ++r)
         segment_region(regions[r], parents[r], level, level == 0, options, L, res.stats_);
       compute_adjacency(L, res.stats_);
+      const bool saturated = level > 0 && options.epsilons.empty() && L.clusters.size() == res.levels_.back().clusters.size();
+      if(saturated) {
+        res.stats_.saturated_levels = levels - level;
+        break;
+      }
       res.levels_.push_back(std::move(L));
     }
     res.stats_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -7,11 +7,13 @@
 #define CGAL_ANISOTROPIC_GEODESIC_SIGNATURE_MATCH_SHAPE_CLUSTERS_H
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/Resource_limits.h>
 #include <CGAL/Anisotropic_geodesic/Signature/internal/min_cost_assignment.h>
 #include <CGAL/Anisotropic_geodesic/Signature/shape_cluster_signature.h>
 
 #include <CGAL/number_utils.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -33,12 +35,21 @@ a similarity in `[0, 1]`.
 template <class FT>
 FT shape_cluster_signature_distance(const Shape_cluster_signature<FT>& a, const Shape_cluster_signature<FT>& b)
 {
-  double diff = 0, na = 0, nb = 0;
+  // Scaled by the largest magnitude first: eigenvalues of 1e200 must not overflow the squares
+  // into inf / inf (a NaN cost that the assignment then reports as a "negative weight").
+  double scale = 0;
   for(int i = 0; i < 4; ++i) {
     const double x = CGAL::to_double(a.eigenvalues[std::size_t(i)]), y = CGAL::to_double(b.eigenvalues[std::size_t(i)]);
     if(!std::isfinite(x) || !std::isfinite(y))
       throw Invalid_input("shape_cluster_signature_distance: an eigenvalue of cluster " +
                           std::to_string(std::isfinite(x) ? b.label : a.label) + " is not finite");
+    scale = std::max(scale, std::max(std::abs(x), std::abs(y)));
+  }
+  if(scale == 0) return FT(0);
+  double diff = 0, na = 0, nb = 0;
+  for(int i = 0; i < 4; ++i) {
+    const double x = CGAL::to_double(a.eigenvalues[std::size_t(i)]) / scale,
+                 y = CGAL::to_double(b.eigenvalues[std::size_t(i)]) / scale;
     diff += (x - y) * (x - y);
     na += x * x;
     nb += y * y;
@@ -96,12 +107,20 @@ Solved exactly as a min-cost flow with Boost.Graph's
 greedy matching, which can miss the optimum), in `O(min(n, m) (n m) log(n + m))` time.
 
 \throws Invalid_input if an eigenvalue is not finite.
+\throws Resource_limit if the cost matrix exceeds `memory_limit()` or the assignment's steps
+`work_limit()`.
 */
 template <class FT>
 Shape_cluster_matching<FT> match_shape_clusters(const std::vector<Shape_cluster_signature<FT>>& a,
                                                 const std::vector<Shape_cluster_signature<FT>>& b)
 {
   Shape_cluster_matching<FT> m;
+  const double n = double(a.size()), k = double(b.size());
+  const std::string what = "match_shape_clusters of " + std::to_string(a.size()) + " and " + std::to_string(b.size()) + " clusters";
+  // The cost matrix and the flow graph (about 100 bytes per pair); min(n, m) shortest paths of
+  // n m log(n + m) steps each.
+  internal::check_memory_estimate(what, n * k * 100.0);
+  internal::check_work_estimate(what, std::min(n, k) * n * k * std::log2(n + k + 2));
   std::vector<std::vector<double>> cost(a.size(), std::vector<double>(b.size(), 0.0));
   for(std::size_t i = 0; i < a.size(); ++i)
     for(std::size_t j = 0; j < b.size(); ++j) cost[i][j] = CGAL::to_double(shape_cluster_signature_distance(a[i], b[j]));

@@ -118,6 +118,8 @@ inline std::vector<double> gaussian_kernel(double sigma)
 {
   std::vector<double> k;
   if(!(sigma > 0)) return k;
+  // The callers bound the radius (Bspline_volume_oracle::check_resources): no int overflow.
+  CGAL_precondition(std::ceil(4.0 * sigma) < 1e9);
   const int r = std::max(1, int(std::ceil(4.0 * sigma)));
   k.resize(2 * r + 1);
   double sum = 0;
