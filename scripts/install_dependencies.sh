@@ -9,6 +9,7 @@ PACKAGES=(
   libcgal-dev libeigen3-dev libboost-dev libboost-program-options-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev cimg-dev libpng-dev zlib1g-dev libnifti-dev
+  clang libclang-rt-14-dev   # the libFuzzer harnesses of fuzz/ (CTest's fuzz_smoke)
 )
 
 missing=()

@@ -14,8 +14,12 @@
 #include <CGAL/Anisotropic_geodesic/IO/read_triangle_mesh.h>
 #include <CGAL/Anisotropic_geodesic/IO/read_volume_image.h>
 #include <CGAL/Anisotropic_geodesic/Resource_limits.h>
+#include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
+#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
+#include <CGAL/Anisotropic_geodesic/Signature/match_shape_clusters.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <zlib.h>
@@ -213,7 +217,9 @@ TEST(Volume_reader, complete_files_read_every_voxel)
   for(const auto& f : {std::make_pair(std::string("v.nii"), nifti_bytes(4, 3, 2)),
                        std::make_pair(std::string("v.nii.gz"), gzip(nifti_bytes(4, 3, 2))),
                        std::make_pair(std::string("v.inr"), inrimage_bytes(4, 3, 2)),
-                       std::make_pair(std::string("v.inr.gz"), gzip(inrimage_bytes(4, 3, 2)))}) {
+                       std::make_pair(std::string("v.inr.gz"), gzip(inrimage_bytes(4, 3, 2))),
+                       // CGAL_ImageIO writes gzip streams under a plain .inr name too, and reads them.
+                       std::make_pair(std::string("gzipped.inr"), gzip(inrimage_bytes(4, 3, 2)))}) {
     SCOPED_TRACE(f.first);
     const auto img = AG::IO::read_volume_image<double>(write_file(f.first, f.second));
     ASSERT_EQ(img.size(), 24u);
@@ -302,4 +308,46 @@ TEST(Resource_limits, estimates_above_the_memory_limit_throw_before_allocating)
   EXPECT_NO_THROW(AG::internal::check_work_estimate("loop", 5e5));
   AG::set_work_limit(0);
   EXPECT_EQ(AG::work_limit(), 1e12);
+}
+
+TEST(Resource_limits, grids_are_estimated_before_they_are_allocated)
+{
+  typedef AG::Regular_grid<AG::Anisotropic_geodesic_traits<CGAL::Simple_cartesian<double>>, 2> Grid;
+  AG::set_memory_limit(std::uint64_t(1) << 20);
+  // 100^2 nodes at solve_bytes_per_node() = 200 bytes: 1.91 MiB > 1 MiB; 50^2: 0.48 MiB.
+  EXPECT_EQ(Grid::solve_bytes_per_node(), 200.0);
+  try {
+    Grid g({100, 100}, {0.1, 0.1}, Grid::Coordinates(0, 0));
+    ADD_FAILURE() << "no Resource_limit";
+  } catch(const AG::Resource_limit& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("Regular_grid of 100 x 100 nodes needs about 1.91 MiB"));
+  }
+  EXPECT_NO_THROW(Grid({50, 50}, {0.1, 0.1}, Grid::Coordinates(0, 0)));
+  AG::set_memory_limit(0);
+  // Spacings whose squared products overflow (or underflow) are refused by name, not solved into garbage.
+  AG_EXPECT_INVALID(Grid({10, 10}, {1e70, 1.0}, Grid::Coordinates(0, 0)), "spacing 1e+70 along axis 0");
+  AG_EXPECT_INVALID(Grid({10, 10}, {1.0, 1e-70}, Grid::Coordinates(0, 0)), "outside the supported range [1e-60, 1e60]");
+}
+
+TEST(Resource_limits, matching_is_estimated_and_scale_free)
+{
+  typedef AG::Shape_cluster_signature<double> Signature;
+  std::vector<Signature> a(20), b(20);
+  for(int i = 0; i < 20; ++i) {
+    a[std::size_t(i)].label = b[std::size_t(i)].label = i;
+    a[std::size_t(i)].eigenvalues = {{4.0 + i, 3.0, 2.0, 1.0}};
+    b[std::size_t(i)].eigenvalues = {{4.0 + i, 3.0 + 0.1 * i, 2.0, 1.0}};
+  }
+  // 20 x 20 clusters: 20 shortest paths of 400 log2(42) steps, about 43000 > 1000.
+  AG::set_work_limit(1e3);
+  EXPECT_THROW(AG::match_shape_clusters(a, b), AG::Resource_limit);
+  AG::set_work_limit(0);
+  EXPECT_EQ(AG::match_shape_clusters(a, b).pairs.size(), 20u);
+  // Eigenvalues of 1e200 squared overflowed into inf / inf = NaN; the distance is scale free.
+  Signature x = a[3], y = b[7];
+  const double d = AG::shape_cluster_signature_distance(x, y);
+  for(auto& e : x.eigenvalues) e *= 1e200;
+  for(auto& e : y.eigenvalues) e *= 1e200;
+  EXPECT_NEAR(AG::shape_cluster_signature_distance(x, y), d, 1e-15);
+  EXPECT_GT(d, 0.0);
 }

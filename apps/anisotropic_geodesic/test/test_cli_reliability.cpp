@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #ifdef AG_CLI_EXECUTABLE
@@ -158,6 +159,54 @@ TEST(Cli_reliability, ellipsoid_runs_on_a_grid_staggered_around_its_poles)
   // is 2 pi / 64 ~ 0.1; a first-order solve is within a few percent.
   const nlohmann::json j = ag_cli_test::read_json(d / "out" / "summary.json");
   EXPECT_NEAR(j["probes"][0]["distance"].get<double>(), 3.14159265358979, 0.1);
+  fs::remove_all(d);
+}
+
+namespace {
+
+// An octahedron with its vertices at +-scale on the axes.
+std::string octahedron_off(double scale)
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << "OFF\n6 8 0\n";
+  for(int a = 0; a < 3; ++a)
+    for(int sign : {1, -1}) {
+      double p[3] = {0, 0, 0};
+      p[a] = sign * scale;
+      s << p[0] << " " << p[1] << " " << p[2] << "\n";
+    }
+  // Vertices 0/1: +-x, 2/3: +-y, 4/5: +-z; faces outward.
+  s << "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n";
+  return s.str();
+}
+
+double probe_distance(const fs::path& dir)
+{
+  return ag_cli_test::read_json(dir / "summary.json")["probes"][0]["distance"].get<double>();
+}
+
+} // namespace
+
+TEST(Cli_reliability, mesh_units_do_not_matter_within_the_supported_range)
+{
+  const fs::path d = fresh_dir("rel_units");
+  auto run = [&](double scale, const std::string& name) {
+    const fs::path mesh = write_file(d, name + ".off", octahedron_off(scale));
+    return run_cli("distance --mesh " + mesh.string() + " --metric isotropic --seed v:0 --probe v:1 --out " +
+                   (d / name).string());
+  };
+  ASSERT_EQ(run(1, "unit").status, 0);
+  // A mesh scaled by 1e50 (and 1e-50) was called "degenerate" before its tolerances were
+  // relative: its distances are the unit mesh's times the scale (to rounding, 1e-12 relative).
+  for(const double scale : {1e50, 1e-50}) {
+    const Cli_run r = run(scale, scale > 1 ? "large" : "small");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NEAR(probe_distance(d / (scale > 1 ? "large" : "small")) / scale, probe_distance(d / "unit"),
+                1e-12 * probe_distance(d / "unit"));
+  }
+  // Beyond the range where squared products stay finite: the right diagnosis, not "degenerate".
+  expect_error(run(1e80, "huge"), 2, "the bounding-box diagonal 3.4641e+80 is outside the supported range");
   fs::remove_all(d);
 }
 

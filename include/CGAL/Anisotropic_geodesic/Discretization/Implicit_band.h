@@ -164,8 +164,9 @@ candidate bricks, and a cheap look-up per node of the bounding grid.
 \param options the band half-width and the culling factor
 \param stats if not null, receives what was done
 \throws Invalid_input naming `N`, `h` or the culling factor if invalid, the bounding box if it is
-degenerate or not finite, or if the band is empty (the iso-surface does not cross the box, or
+degenerate, not finite or longer than 1e60 or shorter than 1e-60, or if the band is empty (the iso-surface does not cross the box, or
 the grid is too coarse to have a node within `h dx` of it).
+\throws Resource_limit as `Regular_grid` if the band's box or nodes exceed the limits.
 */
 template <class Oracle>
 Regular_grid_3<typename Oracle::Traits>
@@ -208,6 +209,15 @@ make_implicit_band(const Oracle& oracle, int N,
       throw Invalid_input(s.str());
     }
     L = (std::max)(L, side);
+  }
+  // The band test |F| / |grad F| and the local updates square lengths: a box of 1e300 (voxel
+  // spacings of 1e300) overflowed them into "the iso-surface does not cross the bounding box".
+  if(!(CGAL::to_double(L) >= 1e-60 && CGAL::to_double(L) <= 1e60)) {
+    std::ostringstream s;
+    s << "make_implicit_band: the bounding box of the oracle is " << CGAL::to_double(L)
+      << " long, outside the supported range [1e-60, 1e60] (its squared products would overflow or underflow); "
+         "rescale the coordinates (for a volume image, its voxel spacing)";
+    throw Invalid_input(s.str());
   }
   const FT dx = L / FT(N - 1);
   Grid_index sizes;

@@ -114,7 +114,7 @@ public:
   whose node `(0, ..., 0)` is at `origin`.
 
   \throws Invalid_input if a size is below 2 (below 3 on a periodic axis), a spacing is not
-  finite and positive, a spacing or extent is outside `[1e-100, 1e100]`, an origin coordinate
+  finite and positive, a spacing or extent is outside `[1e-60, 1e60]`, an origin coordinate
   is not finite, or the grid is too large for 32-bit node indices.
   \throws Resource_limit before allocating if a solve on the grid would need more than
   `memory_limit()` (`solve_bytes_per_node()` bytes per node; for a node subset, per node kept,
@@ -593,13 +593,13 @@ private:
         throw Invalid_input(s.str());
       }
       // The local updates square lengths and tensors: an extent of 1e300 would overflow them into
-      // a "converged" solve that reaches one node. Lengths from 1e-100 to 1e100 keep every square
+      // a "converged" solve that reaches one node. Lengths from 1e-60 to 1e60 keep every square
       // and product of the updates finite and normal.
       const double length = h * double(sizes_[a]);
-      if(!(h >= 1e-100 && length <= 1e100)) {
+      if(!(h >= 1e-60 && length <= 1e60)) {
         std::ostringstream s;
         s << "Regular_grid: spacing " << h << " along axis " << a << " (extent " << length
-          << ") is outside the supported range [1e-100, 1e100]; rescale the coordinates";
+          << ") is outside the supported range [1e-60, 1e60]; rescale the coordinates";
         throw Invalid_input(s.str());
       }
       if(!std::isfinite(CGAL::to_double(origin_[a]))) {

@@ -138,7 +138,8 @@ public:
   \throws Invalid_input naming the element if the mesh has no vertex, a face that is not a
   triangle, an isolated vertex (no incident edge), a non-manifold vertex (its incident faces do
   not form one fan), a vertex with more than `max_ring_size` neighbours, a non-finite
-  coordinate, or a degenerate (zero-area) triangle.
+  coordinate, a degenerate (zero-area, relative to its size) triangle, or a bounding-box
+  diagonal outside `[1e-60, 1e60]`.
   */
   explicit Triangle_mesh_domain(const TriangleMesh& tm, Vertex_point_map vpm)
     : tm_(&tm), vpm_(vpm)
@@ -483,6 +484,16 @@ private:
       hi = hi.cwiseMax(x);
     }
     const FT diag = (hi - lo).norm();
+    // The local updates and CGAL's point location multiply squared lengths (Gram determinants,
+    // barycentric coordinates): the fourth power of the size must stay finite and normal. Within
+    // that range every tolerance here is relative to the size, so units do not matter.
+    if(!(CGAL::to_double(diag) >= 1e-60 && CGAL::to_double(diag) <= 1e60)) {
+      std::ostringstream s;
+      s << "Triangle_mesh_domain: the bounding-box diagonal " << CGAL::to_double(diag)
+        << " is outside the supported range [1e-60, 1e60] (products of squared lengths would overflow or "
+           "underflow); rescale the mesh";
+      throw Invalid_input(s.str());
+    }
     tolerance2_ = FT(1e-12) * diag * diag;
     tree_ = std::make_shared<Tree>();
     CGAL::Polygon_mesh_processing::build_AABB_tree(tm, *tree_, CGAL::parameters::vertex_point_map(vpm_));

@@ -51,15 +51,22 @@ inline bool ends_with_ci(const std::string& s, const std::string& suffix)
   return true;
 }
 
-// The first `max_bytes` bytes of the file (fewer if it is shorter), decompressed when it ends in
-// .gz. `total` receives the whole (decompressed) length; a .gz stream that is cut short or
+// The first `max_bytes` bytes of the file (fewer if it is shorter), decompressed when it is a
+// gzip stream. `total` receives the whole (decompressed) length; a .gz stream that is cut short or
 // corrupt is an error, so that callers can trust `total`.
 inline std::vector<unsigned char> read_volume_file_prefix(const std::string& path, std::size_t max_bytes,
                                                           std::uint64_t& total)
 {
   std::vector<unsigned char> head;
   total = 0;
-  if(ends_with_ci(path, ".gz")) {
+  // Through zlib whenever it is there: gzread() reads plain files as they are, and CGAL_ImageIO
+  // writes (and reads) gzip streams whatever the extension (its .inr files are compressed).
+#ifdef CGAL_ANISOTROPIC_GEODESIC_HAVE_ZLIB
+  const bool through_zlib = true;
+#else
+  const bool through_zlib = false;
+#endif
+  if(through_zlib || ends_with_ci(path, ".gz")) {
 #ifdef CGAL_ANISOTROPIC_GEODESIC_HAVE_ZLIB
     gzFile f = gzopen(path.c_str(), "rb");
     if(f == nullptr) volume_file_error(path, "cannot open the file");
