@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the library tests of the readers and the solver with ASan + UBSan (-DAG_SANITIZE=ON,
 # which adds float-cast-overflow) in build-asan/ and runs them, so that what fuzzing fixed stays
-# fixed. CI runs it after scripts/run_tests.sh; it takes about SANITIZED_MINUTES minutes on 2 cores.
+# fixed. Meant for CI after scripts/run_tests.sh (not yet wired into .ci/run: its time on 2 cores
+# is still to be measured).
 #   bash scripts/run_sanitized_tests.sh                 # the default selection
 #   AG_SANITIZED_TESTS="test_readers test_mesh" bash scripts/run_sanitized_tests.sh
 set -euo pipefail
