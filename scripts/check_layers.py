@@ -5,7 +5,7 @@
            -> path / segmentation -> signature;   IO beside
 
 A header may include the package's headers of its own layer and of earlier layers, and the base
-(Errors.h, Anisotropic_geodesic_traits.h, internal/), which includes only the base. Path and
+(Errors.h, Resource_limits.h, Anisotropic_geodesic_traits.h, internal/), which includes only the base. Path and
 Segmentation share a rank but are siblings: neither includes the other. IO may include any layer;
 no layer includes IO. The umbrella header CGAL/Anisotropic_geodesic.h lists its headers in layer
 order and lists every public header.
@@ -38,7 +38,7 @@ FOLDERS = {
     "IO": (10, "IO"),
 }
 BASE = (0, "base")
-BASE_FILES = {"Errors.h", "Anisotropic_geodesic_traits.h", "Named_parameters.h"}
+BASE_FILES = {"Errors.h", "Resource_limits.h", "Anisotropic_geodesic_traits.h", "Named_parameters.h"}
 ENTRY = (7, "field")
 # The one include against the order, and why it makes no cycle.
 EXCEPTIONS = {

@@ -12,9 +12,10 @@
 /// signature; IO beside), as the manual's section Architecture describes and
 /// scripts/check_layers.py checks.
 
-// Base: the traits and the error type
+// Base: the traits, the error types and the resource limits
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/Resource_limits.h>
 
 // Domain: parametric and implicit surfaces, volume images
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surface_jet.h>
@@ -84,6 +85,7 @@
 #include <CGAL/Anisotropic_geodesic/Signature/match_shape_clusters.h>
 
 // IO, beside the layers: readers and writers
+#include <CGAL/Anisotropic_geodesic/IO/read_triangle_mesh.h>
 #include <CGAL/Anisotropic_geodesic/IO/read_volume_image.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_vtk_image.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_ply.h>
