@@ -19,4 +19,12 @@ cp "$OUT/segment_compound_cylinder/segments.png" "$FIG/segments_compound_cylinde
 cp "$OUT/segment_face/segments.png" "$FIG/segments_face.png"
 cp "$OUT/match/scatter.png" "$FIG/match_scatter.png"
 cp "$OUT/cactus/compare.png" "$FIG/mesh_cactus_compare.png"
+cp "$OUT/segment_face_isotropic/segments.png" "$FIG/segments_face_isotropic.png"
+cp "$OUT/segment_face_curvature/segments.png" "$FIG/segments_face_curvature.png"
+cp "$OUT/segment_compound_cylinder_curvature/segments.png" "$FIG/segments_compound_cylinder_curvature.png"
+cp "$OUT/segment_cactus_curvature/segments.png" "$FIG/segments_cactus_curvature.png"
+cp "$OUT/match_partial/matched_1.png" "$FIG/match_partial.png"
+for v in implicit_torus skull brain; do
+  if [[ -f "$OUT/$v/compare.png" ]]; then cp "$OUT/$v/compare.png" "$FIG/${v}_compare.png"; fi
+done
 echo "update_manual_figures: wrote $(ls "$FIG" | wc -l) figures to $FIG"

@@ -1,5 +1,5 @@
 // Benchmarks of solves on parametric surfaces with the curvature metric (MC), the paper's
-// setting (section 7: 100 x 100 grids, 0.4 s to a few seconds per solve in 2009): the time of
+// setting (section 5: 100 x 100 grids, 0.4 s to a few seconds per solve in 2009): the time of
 // one solve *including* the evaluation of the metric at every node (exact curvature from the
 // surface's jet), on the torus and on the face-like surface, at 100^2 and 1000^2 nodes.
 //

@@ -47,6 +47,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -510,6 +511,33 @@ TYPED_TEST(Segmentation, VoronoiEqualsSeparateSolves)
   EXPECT_EQ(mismatches, 0);
 }
 
+// The default seed order of MC is |K| (the manual's and the paper's, section 5.1), through the
+// metric's optional gaussian_curvature(): the same seeds as with the explicit keys of
+// parametric_gaussian_curvature_keys(), and not the node order (key 0).
+TYPED_TEST(Segmentation, CurvatureMetricDefaultsToGaussianCurvatureOrder)
+{
+  typedef AG::Anisotropic_geodesic_traits<TypeParam> Traits;
+  typedef typename Traits::FT FT;
+  typedef AG::Torus<Traits> Surface;
+  typedef AG::Regular_grid<Traits, 2> Grid;
+  typedef AG::Curvature_tensor_metric<Surface> Mc;
+  const Surface s(FT(2), FT(1));
+  const Grid grid = AG::make_parameter_grid(s, 48, 24);
+  const Mc mc(s, FT(0.1));
+  const std::vector<FT> key = AG::parametric_gaussian_curvature_keys(s, grid);
+  const std::vector<FT> node_order(grid.number_of_slots(), FT(0));
+  AG::Shape_cluster_segmentation<Grid, Mc, CGAL::Sequential_tag> seg(grid, mc);
+  const auto by_default = seg.segment();
+  const auto by_k = seg.segment(CGAL::make_property_map(key));
+  const auto by_node = seg.segment(CGAL::make_property_map(node_order));
+  ASSERT_GE(by_default.seeds(0).size(), 2u);
+  EXPECT_EQ(by_default.seeds(0), by_k.seeds(0));
+  // |K| is smallest on the top and bottom circles (v = pi/2, 3 pi/2), not at node 0 (v = 0,
+  // the outer equator, where |K| is largest): the first seed differs.
+  EXPECT_NE(by_default.seeds(0).front(), by_node.seeds(0).front());
+  EXPECT_NEAR(CGAL::to_double(key[std::size_t(by_default.seeds(0).front())]), 0.0, 0.05);
+}
+
 // (d) Signatures of the compound cylinder's clusters (two levels) under a rigid motion: the
 // differences are norms of transported tensors, unchanged by the motion up to rounding, so the
 // segmentation is the same and the eigenvalues agree to 1e-9 (rounding of O(1) quantities through
@@ -715,6 +743,75 @@ TEST(SegmentationMatching, OptimalAssignment)
     EXPECT_EQ(r.unmatched_first.size() + r.pairs.size(), a.size());
     EXPECT_EQ(r.unmatched_second.size() + r.pairs.size(), b.size());
   }
+}
+
+// Partial matching (maximum distance D): against the brute force over every partial injective
+// assignment whose pairs are all below D, minimising sum (d - D) (the largest set of close pairs,
+// then the smaller total); every pair kept is below D and the unmatched lists complete the pairs
+// on both sides. A hand case: two clusters of A have a counterpart in B, the third none.
+TEST(SegmentationMatching, PartialMatchingKeepsOnlyClosePairs)
+{
+  typedef AG::Shape_cluster_signature<double> Sig;
+  auto sig = [](double a, double b) {
+    Sig s;
+    s.eigenvalues = {{a, b, 0, 0}};
+    return s;
+  };
+  const std::vector<Sig> A = {sig(1, 0.5), sig(3, 0.1), sig(10, 9)}, B = {sig(3.05, 0.1), sig(1.02, 0.5), sig(0.1, 2)};
+  const auto m = AG::match_shape_clusters(A, B, CGAL::parameters::threshold_distance(0.1));
+  ASSERT_EQ(m.pairs.size(), 2u);
+  EXPECT_EQ(m.pairs[0].first, 0);
+  EXPECT_EQ(m.pairs[0].second, 1);
+  EXPECT_EQ(m.pairs[1].first, 1);
+  EXPECT_EQ(m.pairs[1].second, 0);
+  EXPECT_EQ(m.unmatched_first, std::vector<int>{2});
+  EXPECT_EQ(m.unmatched_second, std::vector<int>{2});
+  // Without the threshold the third clusters are paired too, far apart.
+  const auto all = AG::match_shape_clusters(A, B);
+  ASSERT_EQ(all.pairs.size(), 3u);
+  EXPECT_GT(all.pairs[2].distance, 0.5);
+  // D = 1 allows every pair below 1: the same pairs as the optimal assignment here.
+  EXPECT_EQ(AG::match_shape_clusters(A, B, CGAL::parameters::threshold_distance(1.0)).pairs.size(), 3u);
+  AG_EXPECT_INVALID(AG::match_shape_clusters(A, B, CGAL::parameters::threshold_distance(0.0)), "maximum distance 0");
+  AG_EXPECT_INVALID(AG::match_shape_clusters(A, B, CGAL::parameters::threshold_distance(1.5)), "must lie in (0, 1]");
+
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0, 1);
+  for(auto size : {std::make_pair(5, 5), std::make_pair(3, 6), std::make_pair(6, 2), std::make_pair(4, 4)})
+    for(double D : {0.05, 0.2, 0.5}) {
+      std::vector<Sig> a, b;
+      for(int i = 0; i < size.first; ++i) a.push_back(sig(U(rng), U(rng)));
+      for(int i = 0; i < size.second; ++i) b.push_back(sig(U(rng), U(rng)));
+      const auto r = AG::match_shape_clusters(a, b, CGAL::parameters::threshold_distance(D));
+      // Brute force: each row picks a free column below D or none.
+      double best = 0;
+      std::vector<int> pick(a.size(), -1);
+      std::vector<bool> used(b.size(), false);
+      std::function<void(std::size_t, double)> go = [&](std::size_t i, double sum) {
+        if(i == a.size()) {
+          best = std::min(best, sum);
+          return;
+        }
+        go(i + 1, sum);
+        for(std::size_t j = 0; j < b.size(); ++j) {
+          const double d = AG::shape_cluster_signature_distance(a[i], b[j]);
+          if(used[j] || !(d < D)) continue;
+          used[j] = true;
+          go(i + 1, sum + d - D);
+          used[j] = false;
+        }
+      };
+      go(0, 0.0);
+      double got = 0;
+      for(const auto& p : r.pairs) {
+        EXPECT_LT(p.distance, D);
+        got += p.distance - D;
+      }
+      // Exact up to the integer scaling of the costs (2^-40 per pair).
+      EXPECT_NEAR(got, best, 1e-9) << size.first << " x " << size.second << ", D = " << D;
+      EXPECT_EQ(r.pairs.size() + r.unmatched_first.size(), a.size());
+      EXPECT_EQ(r.pairs.size() + r.unmatched_second.size(), b.size());
+    }
 }
 
 // (e) The same segmentation code on an implicit band (sphere of radius 2, MV metric, 26-neighbour

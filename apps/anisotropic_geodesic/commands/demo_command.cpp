@@ -77,7 +77,9 @@ po::options_description demo_options()
     ("help,h", "print this help and exit")
     ("out", po::value<std::string>()->default_value("demo_output"), "output directory")
     ("threads", po::value<std::string>(), "threads, 0 for every core (default 0)")
-    ("verbose", po::bool_switch(), "progress of each solve on stderr");
+    ("verbose", po::bool_switch(), "progress of each solve on stderr")
+    ("only", po::value<std::vector<std::string>>(), "run only the cases whose name contains this text; repeatable "
+                                                    "(a match case needs its segment cases)");
   return d;
 }
 
@@ -100,7 +102,11 @@ int run_demo(const Invocation& in)
   prepare_output_directory(dir);
   std::vector<Demo_result> results;
   const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<std::string> only = repeated_option(vm, "only");
   for(const Demo_case& c : demo_cases(common)) {
+    bool wanted = only.empty();
+    for(const std::string& o : only) wanted = wanted || c.name.find(o) != std::string::npos;
+    if(!wanted) continue;
     Output_target out;
     out.directory = join_path(dir, c.name);
     out.command_line = in.command_line;

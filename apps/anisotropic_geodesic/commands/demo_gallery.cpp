@@ -150,6 +150,10 @@ std::string implicit_caption(const Json& s)
            format(m["paths"][0]["length_3d"].get<double>());
   }
   if(list.empty()) c += ", solve " + format(s["solver"]["seconds"].get<double>()) + " s";
+  if(s.contains("path_differences"))
+    for(const auto& d : s["path_differences"])
+      c += "; " + d["metrics"][0].get<std::string>() + " and " + d["metrics"][1].get<std::string>() +
+           " paths: Hausdorff distance " + format(d["hausdorff_3d"].get<double>());
   return c;
 }
 
@@ -293,13 +297,14 @@ std::vector<Demo_case> mesh_cases(const Solver_settings& common)
 // ---------------------------------------------------------------- shape clusters
 
 Demo_case segment_case(const std::string& name, const std::string& group, const std::string& spec,
-                       std::array<int, 2> grid, int levels, const Solver_settings& common)
+                       std::array<int, 2> grid, int levels, const Solver_settings& common,
+                       const std::string& metric = "difference")
 {
   Segment_problem p(make_surface("surface", spec));
   p.surface_spec = spec;
   p.grid = grid;
   // delta relative to the size, so that the scaled copy gets the same normalised differences.
-  p.metric = parse_surface_metric("difference", std::nullopt, std::string("0.5"));
+  p.metric = parse_surface_metric(metric, std::nullopt, std::string("0.5"));
   p.options.number_of_levels = levels;
   p.solver.threads = common.threads;
   p.solver.verbose = common.verbose;
@@ -322,6 +327,20 @@ std::vector<Demo_case> segment_cases(const Solver_settings& common)
   std::vector<Demo_case> cases;
   cases.push_back(segment_case("segment_compound_cylinder", seg, "compound-cylinder:1,2,4", {80, 121}, 2, common));
   cases.push_back(segment_case("segment_face", seg, "face", {100, 100}, 2, common));
+  // The same surfaces with the isotropic metric and MC (seeds by |K|): paper Fig. 3, 6 (a, b) and
+  // 8 (a), where MC's clusters ignore the junction of the compound cylinder that MDC finds.
+  const std::string metrics = "Shape clusters with the isotropic metric and MC (seeds in increasing |K|) beside "
+                              "MDC above: paper Fig. 3, 6 (a, b), 8 (a, b)";
+  for(const char* m : {"isotropic", "curvature"}) {
+    cases.push_back(segment_case(std::string("segment_face_") + m, metrics, "face", {100, 100}, 1, common, m));
+    cases.push_back(segment_case(std::string("segment_compound_cylinder_") + m, metrics, "compound-cylinder:1,2,4",
+                                 {80, 121}, 1, common, m));
+  }
+  // Partial matching (paper Fig. 9): two compound cylinders sharing the cylinder of radius 1, the
+  // other part of radius 2 or 3.
+  const std::string partial = "Partial matching: compound cylinders of radii (1, 2) and (1, 3) share the cylinder "
+                              "of radius 1; pairs below the maximum distance 0.15 (paper Fig. 9)";
+  cases.push_back(segment_case("segment_compound_cylinder_1_3", partial, "compound-cylinder:1,3,4", {80, 121}, 2, common));
   cases.push_back(segment_case("segment_torus", sig, "torus:2,1", {128, 64}, 1, common));
   cases.push_back(segment_case("segment_torus_scaled", sig, "torus:4,2", {128, 64}, 1, common));
   // The native mesh domain (paper Fig. 6 segments the cactus through a geometry image): CGAL's
@@ -346,6 +365,11 @@ std::vector<Demo_case> segment_cases(const Solver_settings& common)
              format(s["timings"]["segment_seconds"].get<double>()) + " s)";
     };
     cases.push_back({"segment_cactus", seg, [p](const Output_target& out) { return segment_mesh(p, out); }, caption});
+    // Paper Fig. 6 (c) segments the cactus with MC: the same mesh, seeds by |K|.
+    Mesh_segment_problem q = p;
+    q.mesh.metric = parse_mesh_metric("curvature", std::nullopt, std::nullopt);
+    cases.push_back({"segment_cactus_curvature", metrics, [q](const Output_target& out) { return segment_mesh(q, out); },
+                     caption});
   }
   Demo_case m;
   m.name = "match";
@@ -364,6 +388,20 @@ std::vector<Demo_case> segment_cases(const Solver_settings& common)
     return c;
   };
   cases.push_back(m);
+  Demo_case pm;
+  pm.name = "match_partial";
+  pm.group = partial;
+  pm.run = [](const Output_target& out) {
+    const std::string parent = std::filesystem::path(out.directory).parent_path().string();
+    return match_shapes(parent + "/segment_compound_cylinder", {parent + "/segment_compound_cylinder_1_3"}, -1,
+                        "compound cylinders (1, 2) and (1, 3)", out);
+  };
+  pm.caption = [](const Json& s) {
+    const Json& x = s["matches"][0];
+    return std::to_string(x["pairs"].size()) + " pairs below " + format(s["max_distance"].get<double>()) + "; unmatched: " +
+           std::to_string(x["unmatched_a"].size()) + " of A, " + std::to_string(x["unmatched_b"].size()) + " of B";
+  };
+  cases.push_back(pm);
   return cases;
 }
 

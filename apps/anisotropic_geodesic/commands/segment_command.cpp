@@ -45,6 +45,7 @@ namespace AG = CGAL::Anisotropic_geodesic;
 namespace {
 
 typedef AG::Curvature_tensor_metric<Any_surface> MC_metric;
+typedef AG::Isotropic_surface_metric<Any_surface> Iso_metric;
 typedef AG::Difference_curvature_tensor_metric<Any_surface, Surface_grid> MDC_metric;
 
 po::options_description segment_options()
@@ -53,8 +54,9 @@ po::options_description segment_options()
   d.add_options()
     ("help,h", "print this help and exit")
     ("surface", po::value<std::string>(), "the parametric surface NAME[:values] (see below), or --mesh FILE")
-    ("metric", po::value<std::string>(), "difference[:p=..,delta_dc=..,mode=..] (MDC, default; seeds by g1 g2) or "
-                                         "curvature[:p=..] (MC; seeds by |K|)")
+    ("metric", po::value<std::string>(), "difference[:p=..,delta_dc=..,mode=..] (MDC, default; seeds by g1 g2), "
+                                         "curvature[:p=..] (MC; seeds by |K|) or isotropic (geodesic distance; "
+                                         "seeds by |K|, paper Fig. 6a)")
     ("delta", po::value<std::string>(), "delta of s = 1/(delta + |k|), absolute (default 0.1)")
     ("delta-relative", po::value<std::string>(), "delta relative to the bounding-box diagonal")
     ("grid", po::value<std::string>(), "--surface: nodes along u and v, NUxNV (default 200x200)")
@@ -121,9 +123,6 @@ Segment_problem read_segment_problem(const po::variables_map& vm)
   for(const char* o : {"mesh", "subdivide", "view", "up"})
     if(vm.count(o)) throw Usage_error(std::string("--") + o + " applies to --mesh only");
   p.metric = read_surface_metric(vm, "difference");
-  if(p.metric.type == "isotropic")
-    throw Usage_error(bad_argument("metric", p.metric.text, "segmentation takes difference or curvature: the seeds "
-                                                            "are ordered by curvature"));
   p.options = read_cluster_options(vm);
   p.solver = read_segment_solver(vm);
   return p;
@@ -136,9 +135,6 @@ Mesh_segment_problem read_mesh_segment_problem(const po::variables_map& vm)
   p.mesh = read_mesh_problem(vm);
   // The default metric of a segmentation is MDC (read_mesh_problem's is MC).
   p.mesh.metric = read_mesh_metric(vm, "difference");
-  if(p.mesh.metric.type == "isotropic")
-    throw Usage_error(bad_argument("metric", p.mesh.metric.text, "segmentation takes difference or curvature: the "
-                                                                 "seeds are ordered by curvature"));
   p.options = read_cluster_options(vm);
   p.mesh.solver = read_segment_solver(vm);
   return p;
@@ -211,7 +207,8 @@ AG::Shape_clusters<Surface_grid> run_segmentation(const Segment_problem& p, cons
   AG::Shape_cluster_options<double> o = p.options;
   o.solver = make_options(p.solver);
   AG::Shape_cluster_segmentation<Surface_grid, Metric, CGAL::Parallel_if_available_tag> seg(grid, metric);
-  if constexpr(std::is_same<Metric, MC_metric>::value) {
+  if constexpr(std::is_same<Metric, MC_metric>::value || std::is_same<Metric, Iso_metric>::value) {
+    // MC's default order is |K| too; the isotropic metric has no curvature, so the keys are given.
     key_name = "|K| (Gaussian curvature)";
     const std::vector<double> key = AG::parametric_gaussian_curvature_keys(p.surface, grid);
     return seg.segment(CGAL::make_property_map(key), o);
@@ -237,8 +234,9 @@ Json segment_surface(const Segment_problem& p, const Output_target& out)
   const MDC_metric mdc(p.surface, grid, delta, p.metric.delta_dc, mode, p.metric.exponent);
   std::string key_name;
   const AG::Shape_clusters<Surface_grid> clusters =
-    p.metric.type == "curvature" ? run_segmentation(p, grid, MC_metric(p.surface, delta, p.metric.exponent), key_name)
-                                 : run_segmentation(p, grid, mdc, key_name);
+    p.metric.type == "curvature"   ? run_segmentation(p, grid, MC_metric(p.surface, delta, p.metric.exponent), key_name)
+    : p.metric.type == "isotropic" ? run_segmentation(p, grid, Iso_metric(p.surface), key_name)
+                                   : run_segmentation(p, grid, mdc, key_name);
   const double segment_seconds = seconds_since(t0);
 
   const auto t1 = std::chrono::steady_clock::now();
@@ -297,9 +295,10 @@ int run_segment(const Invocation& in)
 {
   const po::variables_map vm = parse_options(in.args, segment_options());
   if(vm.count("help")) {
-    std::cout << "usage: anisotropic_geodesic segment --surface NAME[:values] [--grid NUxNV] [--metric difference|curvature]\n"
+    std::cout << "usage: anisotropic_geodesic segment --surface NAME[:values] [--grid NUxNV]\n"
+                 "                                    [--metric difference|curvature|isotropic]\n"
                  "                                    [--levels N | --epsilon E ...] --out DIR\n"
-                 "       anisotropic_geodesic segment --mesh FILE [--subdivide N] [--metric difference|curvature]\n"
+                 "       anisotropic_geodesic segment --mesh FILE [--subdivide N] [--metric difference|curvature|isotropic]\n"
                  "                                    [--levels N | --epsilon E ...] --out DIR\n\n"
                  "Segments the surface or the mesh into local shape clusters (paper section 5.1): seeds in\n"
                  "increasing order of the curvature key, each seed's wave stops at the radius epsilon and covers its nodes, then one\n"

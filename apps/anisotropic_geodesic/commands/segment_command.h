@@ -131,14 +131,22 @@ Json finish_segment_summary(Json j, const std::vector<Surface_panel>& panels, Vi
                             double segment_seconds, Json segments, Json files,
                             std::chrono::steady_clock::time_point output_start, const Output_target& out);
 
+/// The default `--max-distance` of `match`: pairs of clusters at a signature distance below it
+/// are kept. Measured (manual, section "Shape Clusters, Signatures and Matching"): the clusters of
+/// one shape segmented on two grids pair at 0.03 to 0.3 (median 0.11, 5 of 9 below 0.15);
+/// clusters of different shapes at 0.14 to 0.95 (median 0.38, 1 of 21 below 0.15).
+constexpr double default_match_max_distance = 0.15;
+
 /*!
 Matches the clusters (at `level`, -1: each shape's finest) of the segmented shape `a` with those
-of every shape of `bs` (output folders of `segment`, or their summary.json), and writes
-summary.json (`matches`) and scatter.png into `out.directory`. Throws Usage_error naming the
-option and the folder for a missing or malformed summary.
+of every shape of `bs` (output folders of `segment`, or their summary.json), keeping the pairs
+below `max_distance` (partial matching; 1: every pair the assignment can make), and writes
+summary.json (`matches` with the pairs and the unmatched clusters of both shapes), matches.txt
+and scatter.png into `out.directory`. Throws Usage_error naming the option and the folder for a
+missing or malformed summary.
 */
 Json match_shapes(const std::string& a, const std::vector<std::string>& bs, int level, const std::string& title,
-                  const Output_target& out);
+                  const Output_target& out, double max_distance = default_match_max_distance);
 
 } // namespace ag_cli
 

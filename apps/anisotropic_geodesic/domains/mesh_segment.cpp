@@ -29,6 +29,7 @@ namespace {
 
 typedef AG::Mesh_curvature_tensor_metric<Cli_mesh_domain> Mesh_MC;
 typedef AG::Mesh_difference_curvature_tensor_metric<Cli_mesh_domain> Mesh_MDC;
+typedef AG::Isotropic_mesh_metric<Cli_mesh_domain::Traits> Mesh_iso;
 
 template <class Metric>
 AG::Shape_clusters<Cli_mesh_domain> run(const Mesh_segment_problem& p, const Cli_mesh_domain& d, const Metric& metric,
@@ -63,9 +64,11 @@ Json segment_mesh(const Mesh_segment_problem& p, const Output_target& out)
                      m.exponent);
   std::string key_name;
   AG::Shape_clusters<Cli_mesh_domain> clusters = [&] {
-    if(m.type == "curvature") {
+    if(m.type == "curvature" || m.type == "isotropic") {
+      // Both in increasing |K| (paper Fig. 6 a, b: the same seed order, two metrics).
       key_name = "|K| (Gaussian curvature, jet fitting)";
       const std::vector<double> key = AG::mesh_gaussian_curvature_keys(curvatures);
+      if(m.type == "isotropic") return run(p, d, Mesh_iso(), &key);
       return run(p, d, Mesh_MC(curvatures, delta, m.exponent), &key);
     }
     key_name = "g1 g2 (difference-curvature eigenvalues)";

@@ -10,7 +10,10 @@
 #include <CGAL/Anisotropic_geodesic/IO/write_ply.h>
 #include <CGAL/Anisotropic_geodesic/IO/write_vtk_polyline.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <limits>
 
 namespace ag_cli {
 
@@ -44,6 +47,32 @@ Json path_json(Json start, const Traced_path& p, bool with_points)
     }
   }
   return j;
+}
+
+double polyline_hausdorff_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
+{
+  if(a.empty() || b.empty()) return std::numeric_limits<double>::infinity();
+  auto to_polyline = [](const Vec3& q, const std::vector<Vec3>& l) {
+    double best = std::numeric_limits<double>::infinity();
+    for(std::size_t k = 0; k < l.size(); ++k) {
+      const std::size_t e = k + 1 < l.size() ? k + 1 : k;
+      double d[3], t = 0, dd = 0;
+      for(int c = 0; c < 3; ++c) {
+        d[c] = l[e][c] - l[k][c];
+        dd += d[c] * d[c];
+        t += (q[c] - l[k][c]) * d[c];
+      }
+      t = dd > 0 ? std::min(1.0, std::max(0.0, t / dd)) : 0.0;
+      double r = 0;
+      for(int c = 0; c < 3; ++c) r += (q[c] - l[k][c] - t * d[c]) * (q[c] - l[k][c] - t * d[c]);
+      best = std::min(best, r);
+    }
+    return std::sqrt(best);
+  };
+  double h = 0;
+  for(const Vec3& q : a) h = std::max(h, to_polyline(q, b));
+  for(const Vec3& q : b) h = std::max(h, to_polyline(q, a));
+  return h;
 }
 
 void write_paths(const std::vector<Traced_path>& paths, const std::string& directory, Json& files)

@@ -65,6 +65,10 @@ struct Solution
 /// record and, `with_points`, its points.
 Json path_json(Json start, const Traced_path& p, bool with_points);
 
+/// The symmetric Hausdorff distance between two 3D polylines: the largest distance from a vertex
+/// of one to the other polyline (its segments), both ways; infinity if one is empty.
+double polyline_hausdorff_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b);
+
 /// Writes `paths` (if any) to `directory`/path.vtp as VTK polylines and adds it to `files`.
 void write_paths(const std::vector<Traced_path>& paths, const std::string& directory, Json& files);
 
@@ -126,8 +130,12 @@ Json run_pipeline(A& a, const Output_target& out, const std::string& subcommand)
     write_paths(solved.paths, out.directory, files);
   }
   Json pictures = a.write_pictures(solved, out, subcommand, files);
+  Json path_differences = Json::array();
   if constexpr(A::traces_paths) {
     std::vector<Surface_panel> panels;
+    // The paths of the first compared metric, against which the others are measured (Hausdorff).
+    std::string first_metric;
+    std::vector<Traced_path> first_paths;
     for(const typename A::Metric_spec& m : a.compare()) {
       const bool is_main = m.text == a.metric().text;
       Solution<typename A::Field> other;
@@ -139,6 +147,17 @@ Json run_pipeline(A& a, const Output_target& out, const std::string& subcommand)
         compared_paths.push_back(path_json(a.path_start(targets[i], c.paths[i]), c.paths[i], false));
       entry["paths"] = compared_paths;
       comparison.push_back(std::move(entry));
+      if(first_metric.empty()) {
+        first_metric = m.text;
+        first_paths = c.paths;
+      } else {
+        for(std::size_t i = 0; i < c.paths.size() && i < first_paths.size(); ++i)
+          path_differences.push_back({{"target", i},
+                                      {"metrics", {first_metric, m.text}},
+                                      {"hausdorff_3d", polyline_hausdorff_distance(first_paths[i].points, c.paths[i].points)},
+                                      {"ag_lengths", {first_paths[i].ag_length, c.paths[i].ag_length}},
+                                      {"lengths_3d", {first_paths[i].length_3d, c.paths[i].length_3d}}});
+      }
       if(pictures_available()) {
         Surface_panel q = a.panel(c);
         if(!q.vertices.empty()) {
@@ -167,6 +186,7 @@ Json run_pipeline(A& a, const Output_target& out, const std::string& subcommand)
       if(!paths.empty()) j["path"] = paths[0];
     }
     if(!comparison.empty()) j["comparison"] = comparison;
+    if(!path_differences.empty()) j["path_differences"] = path_differences;
   }
   a.add_pictures(j, pictures);
   j["files"] = files;

@@ -118,6 +118,116 @@ TEST(CliSegment, MatchFindsTheScaledCopy)
   for(const auto& d : {a, b, c, m}) fs::remove_all(d);
 }
 
+// --metric isotropic|curvature drive the waves (paper Fig. 6 a, b), both with seeds in
+// increasing |K|. On the cylinder r = 1, h = 2 |K| = 0 everywhere, so the first seed is node 0,
+// (theta, z) = (0, 0), and its radius is half its largest distance (per-seed default), to the
+// opposite end point (pi, 2): isotropic sqrt(pi^2 + 2^2) / 2 = 1.862, MC (delta = 0.1)
+// sqrt((delta + 1) pi^2 + delta 2^2) / 2 = 1.678 (closed forms on the developed cylinder; first
+// order on 128 x 41 nodes: 2%).
+TEST(CliSegment, IsotropicAndCurvatureMetricsOnTheCylinder)
+{
+  const double pi = 3.14159265358979323846;
+  const double expected[2] = {std::sqrt(pi * pi + 4) / 2, std::sqrt(1.1 * pi * pi + 0.4) / 2};
+  const char* metrics[2] = {"isotropic", "curvature"};
+  for(int k = 0; k < 2; ++k) {
+    const fs::path out = fresh_dir(std::string("cyl_") + metrics[k]);
+    const Cli_run r = run_cli(std::string("segment --surface cylinder:1,2 --grid 128x41 --delta 0.1 --metric ") +
+                              metrics[k] + " --threads 1 --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = read_json(out / "summary.json");
+    EXPECT_EQ(j["metric"]["type"].get<std::string>(), metrics[k]);
+    EXPECT_NE(j["segmentation"]["seed_order"].get<std::string>().find("|K|"), std::string::npos);
+    const auto segs = level_segments(j, 0);
+    ASSERT_GE(segs.size(), 2u);
+    EXPECT_NEAR(segs[0]["seed"]["point"][0].get<double>(), 1.0, 1e-12);
+    EXPECT_NEAR(segs[0]["seed"]["point"][2].get<double>(), 0.0, 1e-12);
+    EXPECT_NEAR(segs[0]["epsilon"].get<double>(), expected[k], 0.02 * expected[k]) << metrics[k];
+    fs::remove_all(out);
+  }
+}
+
+// The same on a triangle mesh: a cylinder tube r = 1, h = 4 (64 x 33 vertices), isotropic. Every
+// seed's radius is half its eccentricity, which lies between sqrt(pi^2 + 2^2) (from the middle
+// height) and sqrt(pi^2 + 4^2) (from an end) on the developed cylinder: radii in
+// [1.862, 2.543], with 5% for the first-order mesh scheme.
+TEST(CliSegment, IsotropicMetricOnACylinderMesh)
+{
+  const double pi = 3.14159265358979323846;
+  const fs::path dir = fresh_dir("cylmesh");
+  fs::create_directories(dir);
+  {
+    std::ofstream f(dir / "tube.off");
+    const int n = 64, m = 33;
+    f << "OFF\n" << n * m << " " << 2 * n * (m - 1) << " 0\n";
+    f.precision(17);
+    for(int j = 0; j < m; ++j)
+      for(int i = 0; i < n; ++i)
+        f << std::cos(2 * pi * i / n) << " " << std::sin(2 * pi * i / n) << " " << 4.0 * j / (m - 1) << "\n";
+    for(int j = 0; j + 1 < m; ++j)
+      for(int i = 0; i < n; ++i) {
+        const int a = j * n + i, b = j * n + (i + 1) % n, c = a + n, d = b + n;
+        f << "3 " << a << " " << b << " " << d << "\n3 " << a << " " << d << " " << c << "\n";
+      }
+  }
+  const fs::path out = dir / "out";
+  const Cli_run r = run_cli("segment --mesh " + (dir / "tube.off").string() + " --metric isotropic --threads 1 --out " +
+                            out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = read_json(out / "summary.json");
+  EXPECT_EQ(j["metric"]["type"].get<std::string>(), "isotropic");
+  const auto segs = level_segments(j, 0);
+  ASSERT_GE(segs.size(), 2u);
+  double nodes = 0;
+  for(const auto& s : segs) {
+    nodes += s["nodes"].get<double>();
+    EXPECT_GE(s["epsilon"].get<double>(), 0.95 * std::sqrt(pi * pi + 4) / 2);
+    EXPECT_LE(s["epsilon"].get<double>(), 1.05 * std::sqrt(pi * pi + 16) / 2);
+  }
+  EXPECT_EQ(nodes, 64 * 33);
+  fs::remove_all(dir);
+}
+
+// Partial matching: the torus (2, 1) against the torus (4, 2) and the face. The scaled copy has the
+// same clusters (distances ~1e-6), all kept below the default --max-distance 0.15; the face's
+// clusters differ from the torus's, so a small D keeps fewer of its pairs and reports the rest
+// unmatched on both sides (pairs + unmatched = clusters), and D = 1 pairs min(n, m) of them as the
+// plain assignment does. matches.txt says the same in words.
+TEST(CliSegment, MatchMaxDistanceKeepsOnlyClosePairs)
+{
+  const fs::path a = fresh_dir("pa"), b = fresh_dir("pb"), c = fresh_dir("pc"), m = fresh_dir("pm"), m1 = fresh_dir("pm1");
+  const std::string opts = " --grid 64x32 --delta-relative 0.5 --threads 1 --out ";
+  ASSERT_EQ(run_cli("segment --surface torus:2,1" + opts + a.string()).status, 0);
+  ASSERT_EQ(run_cli("segment --surface torus:4,2" + opts + b.string()).status, 0);
+  ASSERT_EQ(run_cli("segment --surface face --grid 50x50 --delta-relative 0.5 --threads 1 --out " + c.string()).status, 0);
+  Cli_run r = run_cli("match --a " + a.string() + " --b " + b.string() + " --b " + c.string() + " --out " + m.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = read_json(m / "summary.json");
+  EXPECT_EQ(j["max_distance"].get<double>(), 0.15);
+  const std::size_t na = j["a"]["clusters"].get<std::size_t>();
+  const auto& scaled = j["matches"][0];
+  EXPECT_EQ(scaled["pairs"].size(), na);
+  EXPECT_TRUE(scaled["unmatched_a"].empty());
+  const auto& face = j["matches"][1];
+  for(const auto& p : face["pairs"]) EXPECT_LT(p["distance"].get<double>(), 0.15);
+  EXPECT_EQ(face["pairs"].size() + face["unmatched_a"].size(), na);
+  r = run_cli("match --a " + a.string() + " --b " + c.string() + " --max-distance 1 --out " + m1.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json all = read_json(m1 / "summary.json");
+  const std::size_t nc = all["matches"][0]["pairs"].size() + all["matches"][0]["unmatched_b"].size();
+  EXPECT_EQ(all["matches"][0]["pairs"].size(), std::min(na, nc));
+  EXPECT_GT(all["matches"][0]["pairs"].size(), face["pairs"].size()) << "the face shares no part with the torus";
+  std::ifstream text(m / "matches.txt");
+  std::stringstream t;
+  t << text.rdbuf();
+  EXPECT_NE(t.str().find("unmatched in A:"), std::string::npos);
+  EXPECT_NE(t.str().find("unmatched in B:"), std::string::npos);
+  // The picture of each B: matched pairs in one colour on both shapes.
+  if(!j["matches"][0]["picture"].is_null()) EXPECT_TRUE(fs::exists(m / j["matches"][0]["picture"].get<std::string>()));
+  EXPECT_EQ(run_cli("match --a " + a.string() + " --b " + b.string() + " --max-distance 0 --out " + m.string()).status, 2);
+  EXPECT_EQ(run_cli("match --a " + a.string() + " --b " + b.string() + " --max-distance 1.5 --out " + m.string()).status, 2);
+  for(const auto& d : {a, b, c, m, m1}) fs::remove_all(d);
+}
+
 TEST(CliSegment, BadArgumentsGiveOneLineErrors)
 {
   const fs::path out = fresh_dir("bad");
@@ -127,14 +237,13 @@ TEST(CliSegment, BadArgumentsGiveOneLineErrors)
     EXPECT_NE(r.err.find(what), std::string::npos) << args << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   };
-  expect_error("segment --surface torus --metric isotropic --out " + out.string(), "--metric");
+  expect_error("segment --surface torus --metric geodesic --out " + out.string(), "--metric");
   expect_error("segment --surface torus --epsilon 1 --epsilon 2 --out " + out.string(), "must decrease");
   expect_error("segment --surface torus --epsilon -1 --out " + out.string(), "--epsilon");
   expect_error("segment --surface torus --fraction 1.5 --out " + out.string(), "--fraction");
   expect_error("segment --surface torus --levels 0 --out " + out.string(), "number of levels 0");
   expect_error("segment --out " + out.string(), "--surface");
   expect_error("segment --mesh /nonexistent/mesh.off --out " + out.string(), "--mesh");
-  expect_error("segment --mesh /nonexistent/mesh.off --metric isotropic --out " + out.string(), "--metric");
   expect_error("segment --mesh /nonexistent/mesh.off --surface torus --out " + out.string(), "exclude each other");
   expect_error("segment --surface torus --subdivide 1 --out " + out.string(), "--subdivide");
   expect_error("match --a /nonexistent/folder --b /nonexistent/other --out " + out.string(), "--a");

@@ -76,5 +76,14 @@ public:
   template <class Node_index>
   Matrix operator()(Node_index n, const Coordinates& x) const;
 
+  /*!
+  The Gaussian curvature at node `n` of coordinates `x`. Optional: with it
+  `Shape_cluster_segmentation::segment()` without a key takes the seeds in increasing `|K|`, the
+  paper's order for the curvature metric (section 5.1); `Curvature_tensor_metric` and
+  `Mesh_curvature_tensor_metric` have it.
+  */
+  template <class Node_index>
+  FT gaussian_curvature(Node_index n, const Coordinates& x) const;
+
   /// @}
 };

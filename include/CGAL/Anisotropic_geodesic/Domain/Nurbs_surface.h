@@ -213,7 +213,7 @@ Nurbs_control_net<Traits> read_nurbs_control_net(const std::string& filename)
 \brief The tensor-product NURBS surface
 \f[ S(u, v) = \frac{\sum_{i, j} w_{ij} P_{ij} N_{i,p}(u) N_{j,q}(v)}{\sum_{i, j} w_{ij} N_{i,p}(u) N_{j,q}(v)} \f]
 of degrees `(p, q)` over non-uniform knot vectors `U` (`n_u + p + 1` knots) and `V`, the
-parametric input class of the paper (section 3: "parametric surfaces such as NURBS").
+parametric input class of the paper (its implicit functions are B-spline, that is NURBS, reconstructions; section 6).
 
 The derivatives are exact: the B-spline basis and its first two derivatives by the recurrence of
 Cox and de Boor (Piegl and Tiller, The NURBS Book, algorithm A2.3), the rational quotient by the

@@ -246,6 +246,16 @@ public:
         internal::parametric_geometry<Traits>(s_.jet(uv[0], uv[1]), uv[0], uv[1], 1e-8, p_ != FT(1)), delta_, p_);
   }
 
+  /// The Gaussian curvature `K = k1 k2` at parameter point `uv`, from the exact jet: the optional
+  /// `TensorField` member by which `Shape_cluster_segmentation::segment()` orders the seeds by
+  /// `|K|` (the paper's order for MC, section 5.1). Constant time.
+  /// \throws Invalid_input naming `(u, v)` where `G` is singular.
+  template <class Node_index>
+  FT gaussian_curvature(Node_index /* n */, const Coordinates& uv) const
+  {
+    return compute_parametric_geometry(s_, uv[0], uv[1]).gaussian_curvature;
+  }
+
   /// The tangent-plane tensor `M3 = J M_uv J^T` at parameter point `uv` (for output and for the
   /// difference-curvature tensor, which compares tangent tensors). Constant time.
   Eigen::Matrix<FT, 3, 3> tangent_tensor(const Coordinates& uv) const

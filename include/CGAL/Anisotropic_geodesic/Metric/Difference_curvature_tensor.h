@@ -138,7 +138,7 @@ bool minimal_rotation(const Eigen::Matrix<FT, 3, 1>& a, const Eigen::Matrix<FT, 
 /*!
 \ingroup PkgAnisotropicGeodesicMetrics
 
-\brief The difference-curvature metric MDC of the paper (section 3.2, eq. 4-6) for a
+\brief The difference-curvature metric MDC of the paper (section 4.2, eqs. 5-6) for a
 parametric surface sampled on a 2D grid of its parameters `(u, v)`, with the resolutions of the
 method notes, section 2.
 

@@ -219,12 +219,19 @@ public:
   template <class Node_index>
   const Matrix& operator()(Node_index n, const Coordinates& /* x */) const { return m_[n]; }
 
+  /// The Gaussian curvature `k1 k2` of the estimated curvatures at node `n`: the optional
+  /// `TensorField` member by which `Shape_cluster_segmentation::segment()` orders the seeds by `|K|`.
+  template <class Node_index>
+  FT gaussian_curvature(Node_index n, const Coordinates& /* x */) const { return K_[n]; }
+
   /// \cond SKIP_IN_MANUAL
 private:
   void build(const std::vector<Mesh_principal_curvatures<FT>>& c, FT delta, FT p)
   {
     m_.resize(c.size());
+    K_.resize(c.size());
     for(std::size_t n = 0; n < c.size(); ++n) {
+      K_[n] = c[n].k1 * c[n].k2;
       const FT s1 = FT(std::pow(CGAL::to_double(delta + CGAL::abs(c[n].k1)), -CGAL::to_double(p)));
       const FT s2 = FT(std::pow(CGAL::to_double(delta + CGAL::abs(c[n].k2)), -CGAL::to_double(p)));
       const Matrix m = s1 * c[n].d1 * c[n].d1.transpose() + s2 * c[n].d2 * c[n].d2.transpose() +
@@ -234,6 +241,7 @@ private:
   }
 
   std::vector<Matrix> m_;
+  std::vector<FT> K_;
   /// \endcond
 };
 

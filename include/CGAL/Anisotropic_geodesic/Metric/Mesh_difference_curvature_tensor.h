@@ -29,7 +29,7 @@ namespace Anisotropic_geodesic {
 /*!
 \ingroup PkgAnisotropicGeodesicMetrics
 
-\brief The difference-curvature metric MDC (paper section 3.2) on the vertices of a triangle
+\brief The difference-curvature metric MDC (paper section 4.2, eqs. 5-6) on the vertices of a triangle
 mesh: the mesh counterpart of `Difference_curvature_tensor_metric`, with the 1-ring in place of
 the four grid neighbours and the principal directions in place of the parameter directions.
 

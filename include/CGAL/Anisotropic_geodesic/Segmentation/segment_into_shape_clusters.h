@@ -247,15 +247,28 @@ template <class M, class N>
 struct Has_dc_eigenvalues<M, N, std::void_t<decltype(std::declval<const M&>().eigenvalues(std::declval<N>()))>>
   : std::true_type {};
 
-// The default seed key: g1 g2 for a difference-curvature metric (which has `eigenvalues(n)`),
-// otherwise 0 (seeds in node order).
-template <class TensorField, class Node_index, class FT>
+template <class M, class N, class C, class = void>
+struct Has_gaussian_curvature : std::false_type {};
+template <class M, class N, class C>
+struct Has_gaussian_curvature<
+    M, N, C, std::void_t<decltype(std::declval<const M&>().gaussian_curvature(std::declval<N>(), std::declval<C>()))>>
+  : std::true_type {};
+
+// The default seed key: |K| for a metric with `gaussian_curvature(n, x)` (the curvature metrics
+// MC), g1 g2 for a difference-curvature metric (which has `eigenvalues(n)`), otherwise 0 (seeds
+// in node order).
+template <class TensorField, class Discretization, class FT>
 struct Default_seed_key
 {
+  typedef typename Discretization::Node_index Node_index;
   const TensorField* m;
+  const Discretization* d;
   friend FT get(const Default_seed_key& k, Node_index n)
   {
-    if constexpr(Has_dc_eigenvalues<TensorField, Node_index>::value) {
+    typedef decltype(k.d->coordinates(n)) Coordinates;
+    if constexpr(Has_gaussian_curvature<TensorField, Node_index, Coordinates>::value) {
+      return FT(CGAL::abs(k.m->gaussian_curvature(n, k.d->coordinates(n))));
+    } else if constexpr(Has_dc_eigenvalues<TensorField, Node_index>::value) {
       const auto g = k.m->eigenvalues(n);
       return FT(g[0] * g[1]);
     } else {
@@ -432,13 +445,16 @@ public:
   }
 
   /*!
-  Segments with the default seed order: `g1 g2` if the metric has `eigenvalues(n)` (as
-  `Difference_curvature_tensor_metric`), otherwise the node order.
+  Segments with the default seed order of the paper (section 5.1): `|K|` if the metric has the
+  optional member `gaussian_curvature(n, x)` (`Curvature_tensor_metric`,
+  `Mesh_curvature_tensor_metric`), `g1 g2` if it has `eigenvalues(n)`
+  (`Difference_curvature_tensor_metric`, `Mesh_difference_curvature_tensor_metric`), otherwise the
+  node order (an isotropic metric: give the key of your choice to the other overload).
   \throws Invalid_input as the other overload.
   */
   Result segment(const Shape_cluster_options<FT>& options = Shape_cluster_options<FT>())
   {
-    return segment(internal::Default_seed_key<TensorField, Node_index, FT>{m_}, options);
+    return segment(internal::Default_seed_key<TensorField, Discretization, FT>{m_, d_}, options);
   }
 
   /// \cond SKIP_IN_MANUAL

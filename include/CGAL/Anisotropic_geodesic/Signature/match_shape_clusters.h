@@ -9,11 +9,15 @@
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Signature/internal/min_cost_assignment.h>
 #include <CGAL/Anisotropic_geodesic/Signature/shape_cluster_signature.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/number_utils.h>
 
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -86,26 +90,72 @@ struct Shape_cluster_matching
 /*!
 \ingroup PkgAnisotropicGeodesicSignature
 
-\brief Matches the clusters of two shapes by their signatures (paper section 5.2): the optimal
-assignment, the `min(n, m)` pairs `(i, j)` that use each cluster at most once and minimise the
-sum of `shape_cluster_signature_distance()`. The lists may have different lengths (partial
-matching: the extra clusters of the longer list stay unmatched).
+\brief Matches the clusters of two shapes by their signatures (paper section 5.2).
+
+Without a threshold: the optimal assignment, the `min(n, m)` pairs `(i, j)` that use each cluster
+at most once and minimise the sum of `shape_cluster_signature_distance()`. The lists may have
+different lengths (the extra clusters of the longer list stay unmatched).
+
+With `maximum_distance` `D` (partial matching: "this part of A has a counterpart in B, those parts
+have none"): only pairs of distance below `D` are allowed, and the assignment keeps a pair only
+if it pays, minimising `sum over pairs (d(i, j) - D)`; that is the largest set of close pairs,
+ties broken by the smaller total distance. Every cluster without a pair below `D` is reported
+unmatched, on both sides. `D = 1` (the largest distance) allows every pair; the command line's
+default 0.1 is measured in the manual (same part: below 0.03; different parts: above 0.15).
 
 Solved exactly as a min-cost flow with Boost.Graph's
 `successive_shortest_path_nonnegative_weights()` on the bipartite graph of the clusters (not a
-greedy matching, which can miss the optimum), in `O(min(n, m) (n m) log(n + m))` time.
+greedy matching, which can miss the optimum), in `O(min(n, m) (n m) log(n + m))` time; with a
+threshold every cluster of the first list gets a private "unmatched" column of cost `D`.
 
-\throws Invalid_input if an eigenvalue is not finite.
+\param a the signatures of the first shape
+\param b the signatures of the second shape
+\param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below:
+\cgalNamedParamsBegin
+  \cgalParamNBegin{threshold_distance}
+    \cgalParamDescription{the maximum distance `D` of a matched pair}
+    \cgalParamType{`FT`}
+    \cgalParamDefault{none: the `min(n, m)` pairs of the optimal assignment}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\throws Invalid_input if an eigenvalue is not finite, or if the threshold is not in `(0, 1]`.
 */
-template <class FT>
+template <class FT, class NamedParameters = parameters::Default_named_parameters>
 Shape_cluster_matching<FT> match_shape_clusters(const std::vector<Shape_cluster_signature<FT>>& a,
-                                                const std::vector<Shape_cluster_signature<FT>>& b)
+                                                const std::vector<Shape_cluster_signature<FT>>& b,
+                                                const NamedParameters& np = parameters::default_values())
 {
+  using parameters::get_parameter;
+  const auto threshold = get_parameter(np, internal_np::threshold_distance);
+  constexpr bool partial = !std::is_same<std::decay_t<decltype(threshold)>, internal_np::Param_not_found>::value;
+  double D = 1;
+  if constexpr(partial) {
+    D = CGAL::to_double(threshold);
+    if(!(D > 0 && D <= 1))
+      throw Invalid_input("match_shape_clusters: the maximum distance " + internal::number_to_string(D) +
+                          " must lie in (0, 1] (signature distances are relative, in [0, 1])");
+  }
   Shape_cluster_matching<FT> m;
-  std::vector<std::vector<double>> cost(a.size(), std::vector<double>(b.size(), 0.0));
+  std::vector<std::vector<double>> d(a.size(), std::vector<double>(b.size(), 0.0));
   for(std::size_t i = 0; i < a.size(); ++i)
-    for(std::size_t j = 0; j < b.size(); ++j) cost[i][j] = CGAL::to_double(shape_cluster_signature_distance(a[i], b[j]));
-  const std::vector<int> match = internal::min_cost_assignment(cost, b.size());
+    for(std::size_t j = 0; j < b.size(); ++j) d[i][j] = CGAL::to_double(shape_cluster_signature_distance(a[i], b[j]));
+  std::vector<int> match;
+  if constexpr(partial) {
+    // Columns 0..m-1 are B's clusters, m + i is "a_i unmatched" (cost D, private to row i); a
+    // pair at or above D costs more than leaving both unmatched (2 > 1 >= D), so it is never kept.
+    std::vector<std::vector<double>> cost(a.size(), std::vector<double>(b.size() + a.size(), 2.0));
+    for(std::size_t i = 0; i < a.size(); ++i) {
+      for(std::size_t j = 0; j < b.size(); ++j)
+        if(d[i][j] < D) cost[i][j] = d[i][j];
+      cost[i][b.size() + i] = D;
+    }
+    match = internal::min_cost_assignment(cost, b.size() + a.size());
+    for(int& j : match)
+      if(j >= int(b.size())) j = -1;
+  } else {
+    match = internal::min_cost_assignment(d, b.size());
+  }
   std::vector<bool> used(b.size(), false);
   for(std::size_t i = 0; i < a.size(); ++i) {
     if(match[i] < 0) {
@@ -115,7 +165,7 @@ Shape_cluster_matching<FT> match_shape_clusters(const std::vector<Shape_cluster_
     Shape_cluster_match<FT> p;
     p.first = int(i);
     p.second = match[i];
-    p.distance = shape_cluster_signature_distance(a[i], b[std::size_t(match[i])]);
+    p.distance = FT(d[i][std::size_t(match[i])]);
     p.similarity = FT(1) - p.distance;
     used[std::size_t(match[i])] = true;
     m.total_distance += p.distance;

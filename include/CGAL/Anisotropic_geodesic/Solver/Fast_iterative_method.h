@@ -43,11 +43,15 @@ namespace Anisotropic_geodesic {
 \brief The Fast Iterative Method (Jeong and Whitaker 2008) for the anisotropic eikonal
 equation `sqrt(grad g^T M grad g) = 1`, block variant, on any `FimDiscretization`.
 
-The nodes are grouped in the discretization's blocks. Each iteration processes every active
-block: a few alternating Gauss-Seidel sweeps of the local update over the block's nodes,
-reading the nodes of other blocks as they were at the start of the iteration; a block whose
-last sweep changed nothing is converged, and the blocks that depend on a changed node near its
-border become active. The iteration ends when no block is active.
+The nodes are grouped in the discretization's blocks and the active list is a list of blocks.
+As in the original method, a node stays active while its value keeps changing; only when it
+converges (its change is at most the tolerance) are its dependents checked: evaluated once, and
+made active if they improve. Each iteration processes every active block with one pass over its
+working nodes (two, forward then backward, on 2D grids with a front window:
+`Fim_options::max_block_sweeps`), reading the nodes of other blocks as they were at the start of
+the iteration; messages to other blocks are delivered after it. With a front width
+(`Fim_options::front_width`) a node far above the smallest active value is still updated but
+waits to converge until the front comes near. The iteration ends when no node is active.
 
 Because a block reads only its own values and the state at the start of the iteration, the
 result is the same, bit for bit, whatever the number of threads; and since the local update is
