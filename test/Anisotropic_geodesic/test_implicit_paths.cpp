@@ -13,7 +13,7 @@
 
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Implicit_band.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Implicit_surfaces.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Implicit_curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Path/trace_anisotropic_geodesic_path.h>

@@ -11,7 +11,7 @@
 
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Discretization/Parameter_grid.h>
-#include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid_hopf_lax_update.h>
+#include <CGAL/Anisotropic_geodesic/Local_update/Regular_grid_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Bspline_surface.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Nurbs_surface.h>
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surfaces.h>

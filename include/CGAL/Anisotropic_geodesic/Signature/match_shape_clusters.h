@@ -110,7 +110,7 @@ threshold every cluster of the first list gets a private "unmatched" column of c
 
 \param a the signatures of the first shape
 \param b the signatures of the second shape
-\param np an optional sequence of \ref bgl_namedparameters "Named Parameters" among the ones listed below:
+\param np an optional sequence of named parameters among the ones listed below
 \cgalNamedParamsBegin
   \cgalParamNBegin{threshold_distance}
     \cgalParamDescription{the maximum distance `D` of a matched pair}
