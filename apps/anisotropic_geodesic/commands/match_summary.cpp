@@ -95,6 +95,7 @@ Match_shape shape_from_summary(const Json& j, const std::string& option, const s
   const int int_max = std::numeric_limits<int>::max();
   const int levels = int(c.integer(c.at(c.at(j, "", "segmentation"), "segmentation", "levels"), "segmentation.levels", 1, 1000));
   s.level = level < 0 ? levels - 1 : level;
+  s.finest_level = levels - 1;
   if(s.level >= levels)
     throw Usage_error(bad_argument("level", std::to_string(level), "'" + given + "' has levels 0.." + std::to_string(levels - 1)));
   s.name = given;

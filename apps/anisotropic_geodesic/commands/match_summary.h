@@ -27,6 +27,7 @@ struct Match_shape
   std::string source;
   std::string name;
   int level = 0;
+  int finest_level = 0;  // the last level of the summary (pictures exist for it only)
   std::vector<CGAL::Anisotropic_geodesic::Shape_cluster_signature<double>> clusters;
 };
 
