@@ -30,7 +30,7 @@ int main()
   // Labels of the finest level in a vector indexed by node; seeds in increasing g1 g2 (default).
   std::vector<int> labels(grid.number_of_slots(), -1);
   const auto clusters = AG::segment_into_shape_clusters(grid, mdc, CGAL::make_property_map(labels),
-                                                        CGAL::parameters::maximum_number(2));
+                                                        AG::parameters::number_of_levels(2));
 
   const std::vector<double> areas = AG::parametric_node_areas(cylinder, grid);
   for(int level = 0; level < clusters.number_of_levels(); ++level) {

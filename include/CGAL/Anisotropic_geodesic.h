@@ -15,6 +15,7 @@
 // Base: the traits and the error type
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/Named_parameters.h>
 
 // Domain: parametric and implicit surfaces, volume images
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surface_jet.h>

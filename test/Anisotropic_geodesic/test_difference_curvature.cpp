@@ -167,15 +167,15 @@ TYPED_TEST(DifferenceCurvature, TransportedDifferenceVanishesOnCylinder)
   const Surface cyl(r, 2);
   const int nu = 48, nv = 11;
   const Grid grid({nu, nv}, {FT(2 * pi / nu), FT(0.2)}, typename Grid::Coordinates(0, 0), {true, false});
-  for(auto mode : {AG::Difference_curvature_mode::normalised, AG::Difference_curvature_mode::paper_literal}) {
+  for(auto mode : {AG::Difference_curvature_mode::NORMALISED, AG::Difference_curvature_mode::PAPER_LITERAL}) {
     const Metric mdc(cyl, grid, delta, delta_dc, mode);
     expect_flat_difference(mdc, grid, cyl, delta_dc);
   }
 
   // Without transport the tangent frames of neighbours around the axis differ by the angle
   // dtheta: l_theta = sqrt(2) s_around sin(dtheta) (the JSON note), not 0; along the axis 0.
-  const Metric naive(cyl, grid, delta, delta_dc, AG::Difference_curvature_mode::paper_literal, FT(1),
-                     AG::Difference_curvature_transport::none);
+  const Metric naive(cyl, grid, delta, delta_dc, AG::Difference_curvature_mode::PAPER_LITERAL, FT(1),
+                     AG::Difference_curvature_transport::NONE);
   const double s_around = cc.at("MC_part1").at("s_around").get<double>();
   const double expected = std::sqrt(2.0) * s_around * std::sin(2 * pi / nu);
   for_each_node(grid, [&](typename Grid::Node_index n) {
@@ -209,12 +209,12 @@ TYPED_TEST(DifferenceCurvature, TransportedDifferenceVanishesOnSphere)
   // difference is still 0.
   const Grid polar = Grid::with_poles({nt, np}, {FT(pi / nt), FT(2 * pi / np)},
                                       typename Grid::Coordinates(pi / (2 * nt), 0));
-  for(auto mode : {AG::Difference_curvature_mode::normalised, AG::Difference_curvature_mode::paper_literal}) {
+  for(auto mode : {AG::Difference_curvature_mode::NORMALISED, AG::Difference_curvature_mode::PAPER_LITERAL}) {
     expect_flat_difference(Metric(sphere, grid, delta, delta_dc, mode), grid, sphere, delta_dc);
     expect_flat_difference(Metric(sphere, polar, delta, delta_dc, mode), polar, sphere, delta_dc);
   }
   // Exponent p = 2 as well: M3 = f^2 P is still transported onto itself.
-  expect_flat_difference(Metric(sphere, grid, delta, delta_dc, AG::Difference_curvature_mode::normalised, FT(2)),
+  expect_flat_difference(Metric(sphere, grid, delta, delta_dc, AG::Difference_curvature_mode::NORMALISED, FT(2)),
                          grid, sphere, delta_dc);
 }
 
@@ -243,7 +243,7 @@ TYPED_TEST(DifferenceCurvature, CompoundCylinderReference)
   const Surface s(r1, r2, 1.05, 2);
   const Grid grid({nu, nv}, {FT(2 * pi / nu), FT(0.1)}, typename Grid::Coordinates(0, 0), {true, false});
   // The reference uses delta_DC = delta (MDC away = 1 / delta) and raw differences.
-  const Metric mdc(s, grid, delta, delta, AG::Difference_curvature_mode::paper_literal);
+  const Metric mdc(s, grid, delta, delta, AG::Difference_curvature_mode::PAPER_LITERAL);
 
   auto e_theta = [&](typename Grid::Node_index n) {
     const double u = CGAL::to_double(grid.coordinates(n)[0]);
@@ -287,7 +287,7 @@ TYPED_TEST(DifferenceCurvature, CompoundCylinderReference)
 
   // Normalised mode divides by the neighbour distance across the step, sqrt(0.1^2 + (r2 - r1)^2)
   // for nodes at the same angle.
-  const Metric normalised(s, grid, delta, delta, AG::Difference_curvature_mode::normalised);
+  const Metric normalised(s, grid, delta, delta, AG::Difference_curvature_mode::NORMALISED);
   const double dist = std::sqrt(0.01 + (r2 - r1) * (r2 - r1));
   EXPECT_NEAR(CGAL::to_double(normalised.differences(grid.node({3, 10}))[2]), l_ref / dist, ref_tol * l_ref / dist);
 }
@@ -310,10 +310,10 @@ TYPED_TEST(DifferenceCurvature, NormalisedModeIsScaleInvariant)
   const Grid grid({nu, nv}, {FT(2 * pi / nu), FT(2 * pi / nv)}, typename Grid::Coordinates(0, 0), {true, true});
 
   const Metric a(small, grid, delta, delta_dc), b(large, grid, delta / lambda, delta_dc);
-  const Metric a_raw(small, grid, delta, delta_dc, AG::Difference_curvature_mode::paper_literal);
-  const Metric b_raw(large, grid, delta / lambda, delta_dc, AG::Difference_curvature_mode::paper_literal);
-  const Metric a_p2(small, grid, delta, delta_dc, AG::Difference_curvature_mode::normalised, FT(2));
-  const Metric b_p2(large, grid, delta / lambda, delta_dc, AG::Difference_curvature_mode::normalised, FT(2));
+  const Metric a_raw(small, grid, delta, delta_dc, AG::Difference_curvature_mode::PAPER_LITERAL);
+  const Metric b_raw(large, grid, delta / lambda, delta_dc, AG::Difference_curvature_mode::PAPER_LITERAL);
+  const Metric a_p2(small, grid, delta, delta_dc, AG::Difference_curvature_mode::NORMALISED, FT(2));
+  const Metric b_p2(large, grid, delta / lambda, delta_dc, AG::Difference_curvature_mode::NORMALISED, FT(2));
   // Differences of O(1) tensors at a step of ~0.13: the same few ulps, relative to the l's (which
   // are O(0.1-1), or 0 by symmetry on the equators, hence the absolute floor).
   const double tol = 1e-11;
@@ -371,7 +371,7 @@ TYPED_TEST(DifferenceCurvature, PaperLiteralDriftsWithGridStep)
   for(int k = 0; k < 4; ++k) {
     const int f = 1 << k, nu = 32 * f, nv = 32 * f;
     const Grid grid({nu, nv}, {FT(2 * pi / nu), FT(2 * pi / nv)}, typename Grid::Coordinates(0, 0), {true, true});
-    const Metric raw(torus, grid, delta, delta_dc, AG::Difference_curvature_mode::paper_literal);
+    const Metric raw(torus, grid, delta, delta_dc, AG::Difference_curvature_mode::PAPER_LITERAL);
     const Metric nrm(torus, grid, delta, delta_dc);
     const auto n = grid.node({4 * f, 2 * f}); // (u, v) = (pi / 4, pi / 8)
     raw_u.push_back(CGAL::to_double(raw.differences(n)[0]));
@@ -555,7 +555,7 @@ TYPED_TEST(DifferenceCurvature, RejectsBadInput)
   AG_EXPECT_INVALID(Metric(cyl, grid, 0.1, nan_value), "delta_DC = nan");
   AG_EXPECT_INVALID(Metric(cyl, grid, 0.1, 0.0), "delta_DC = 0");
   AG_EXPECT_INVALID(Metric(cyl, grid, 0.1, -2.0), "delta_DC = -2");
-  AG_EXPECT_INVALID(Metric(cyl, grid, 0.1, 0.1, AG::Difference_curvature_mode::normalised, FT(nan_value)),
+  AG_EXPECT_INVALID(Metric(cyl, grid, 0.1, 0.1, AG::Difference_curvature_mode::NORMALISED, FT(nan_value)),
                     "exponent p = nan");
 
   // Periodicity of the grid against the surface's.

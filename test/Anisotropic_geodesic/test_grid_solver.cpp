@@ -1255,7 +1255,7 @@ TEST(Stopping, FreeFunctionNamedParameters)
 
   int calls = 0;
   const auto s = AG::compute_anisotropic_geodesic_distances<CGAL::Sequential_tag>(
-      g, tf, src, CGAL::parameters::threshold_distance(0.5).callback([&](const AG::Fim_progress&) {
+      g, tf, src, AG::parameters::stop_distance(0.5).callback([&](const AG::Fim_progress&) {
         ++calls;
         return true;
       }));

@@ -156,7 +156,7 @@ TYPED_TEST(Implicit, ReferenceGeometry)
   // Sphere: the reference function is the signed distance R - |x|; the squared form has the same
   // level sets, hence the same normal, tensor, curvatures and MV (not the same derivatives).
   const FT R = ig.at("sphere").at("R").get<double>();
-  const AG::Implicit_sphere<Traits> sd(Vector(0, 0, 0), R, AG::Implicit_function_form::Signed_distance);
+  const AG::Implicit_sphere<Traits> sd(Vector(0, 0, 0), R, AG::Implicit_function_form::SIGNED_DISTANCE);
   const AG::Implicit_sphere<Traits> sq(Vector(0, 0, 0), R);
   for(const nlohmann::json& p : ig.at("sphere").at("points")) {
     check_point(sd, p, delta, true);
@@ -164,8 +164,8 @@ TYPED_TEST(Implicit, ReferenceGeometry)
   }
   // Torus: both forms with their own derivatives; the curvatures and MV of both are the reference's.
   const FT Rt = ig.at("torus").at("R").get<double>(), rt = ig.at("torus").at("r").get<double>();
-  const AG::Implicit_torus<Traits> tf(Rt, rt, AG::Implicit_function_form::Squared);
-  const AG::Implicit_torus<Traits> td(Rt, rt, AG::Implicit_function_form::Signed_distance);
+  const AG::Implicit_torus<Traits> tf(Rt, rt, AG::Implicit_function_form::SQUARED);
+  const AG::Implicit_torus<Traits> td(Rt, rt, AG::Implicit_function_form::SIGNED_DISTANCE);
   int n = 0;
   for(const nlohmann::json& pt : ig.at("torus").at("points")) {
     nlohmann::json a = pt.at("non_distance_f"), b = pt.at("signed_distance");
@@ -318,7 +318,7 @@ void check_predicates()
   typedef typename K::Point_3 Point;
   typedef AG::Implicit_sphere<Traits> Sphere;
   const Sphere s5(Vector(0, 0, 0), 5), s3(Vector(0, 0, 0), 3), s1(Vector(0, 0, 0), 1);
-  const Sphere s5d(Vector(0, 0, 0), 5, AG::Implicit_function_form::Signed_distance);
+  const Sphere s5d(Vector(0, 0, 0), 5, AG::Implicit_function_form::SIGNED_DISTANCE);
   AG::Side_of_implicit_surface_3<Sphere, K> side5(s5), side3(s3), side1(s1), side5d(s5d);
   const double tiny = std::nextafter(0.0, 1.0);  // the smallest subnormal
   EXPECT_EQ(side5(Point(3, 4, 0)), CGAL::ON_ORIENTED_BOUNDARY);
@@ -343,7 +343,7 @@ void check_predicates()
   EXPECT_EQ(side1.sign(Point(0.6, 0.8, 0)), CGAL::NEGATIVE);
   // Torus (2, 1): exact points on it, and one ulp off; the quartic decides.
   typedef AG::Implicit_torus<Traits> Torus;
-  const Torus t(2, 1), td(2, 1, AG::Implicit_function_form::Signed_distance);
+  const Torus t(2, 1), td(2, 1, AG::Implicit_function_form::SIGNED_DISTANCE);
   AG::Side_of_implicit_surface_3<Torus, K> st(t), std_(td);
   EXPECT_EQ(st(Point(3, 0, 0)), CGAL::ON_ORIENTED_BOUNDARY);
   EXPECT_EQ(st(Point(0, -2, 1)), CGAL::ON_ORIENTED_BOUNDARY);
@@ -423,7 +423,7 @@ TEST(ImplicitPredicates, Epeck)
 TEST(ImplicitBand, Band512CubedIsProportionalToTheShell)
 {
   typedef AG::Anisotropic_geodesic_traits<CGAL::Simple_cartesian<double>> Traits;
-  const AG::Implicit_sphere<Traits> s(Eigen::Vector3d(0, 0, 0), 1.0, AG::Implicit_function_form::Signed_distance);
+  const AG::Implicit_sphere<Traits> s(Eigen::Vector3d(0, 0, 0), 1.0, AG::Implicit_function_form::SIGNED_DISTANCE);
   AG::Implicit_band_statistics st;
   const auto band = AG::make_implicit_band(s, 512, AG::Implicit_band_options<double>(), &st);
   const double dx = band.spacing()[0], w = 8 * dx, ro = 1 + w, ri = 1 - w;
@@ -447,7 +447,7 @@ TYPED_TEST(Implicit, BandNodeCountAndCulling)
   typedef Eigen::Matrix<FT, 3, 1> Vector;
   typedef AG::Implicit_sphere<Traits> Sphere;
   const double R = 1.0;
-  for(AG::Implicit_function_form form : {AG::Implicit_function_form::Signed_distance, AG::Implicit_function_form::Squared}) {
+  for(AG::Implicit_function_form form : {AG::Implicit_function_form::SIGNED_DISTANCE, AG::Implicit_function_form::SQUARED}) {
     const Sphere s(Vector(0.1, -0.05, 0.02), R, form);
     const int N = 251;
     AG::Implicit_band_statistics st;
@@ -456,7 +456,7 @@ TYPED_TEST(Implicit, BandNodeCountAndCulling)
     EXPECT_NEAR(dx, 2.5 * R / (N - 1), 1e-15);  // box [c - 1.25 R, c + 1.25 R]
     const double w = 8 * dx;
     double ri = R - w, ro = R + w;
-    if(form == AG::Implicit_function_form::Squared) {
+    if(form == AG::Implicit_function_form::SQUARED) {
       ri = std::sqrt(R * R + w * w) - w;
       ro = std::sqrt(R * R + w * w) + w;
     }
@@ -715,7 +715,7 @@ std::vector<double> torus_meridian_values(int N, const std::vector<double>& dvs)
   typedef AG::Regular_grid_3<Traits> Grid;
   typedef AG::Implicit_curvature_tensor_metric<Torus> Metric;
   const double R = 2, r = 1, delta = 0.1;
-  const Torus t(R, r, AG::Implicit_function_form::Signed_distance);
+  const Torus t(R, r, AG::Implicit_function_form::SIGNED_DISTANCE);
   const Grid band = AG::make_implicit_band(t, N);
   const Metric mv(t, delta);
   AG::Fast_iterative_method<Grid, Metric, CGAL::Sequential_tag> fim(band, mv);
@@ -783,7 +783,7 @@ TYPED_TEST(Implicit, InvalidInput)
   AG_EXPECT_INVALID(m.set_normal_factor(FT(nan_value)), "normal factor = nan");
   AG_EXPECT_INVALID(m.set_normal_speed(FT(0)), "normal speed eps = 0");
   // Relative delta: delta / diagonal (the box of the unit sphere has side 2.5).
-  const Metric rel(s, FT(1), FT(1), AG::Delta_scale::Relative_to_diagonal);
+  const Metric rel(s, FT(1), FT(1), AG::Delta_scale::RELATIVE_TO_DIAGONAL);
   EXPECT_NEAR(CGAL::to_double(rel.delta()), 1 / (2.5 * std::sqrt(3.0)), 1e-15);
   // Absolute eps and exponent 2: MV = s^2 on the tangent plane of the unit sphere, eps on the normal.
   Metric m2(s, FT(0.1), FT(2));

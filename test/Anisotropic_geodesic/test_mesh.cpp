@@ -755,8 +755,8 @@ TYPED_TEST(Mesh_test, PathToAnUnreachedTargetIsAClearError)
                                                                 Eigen::Vector3d(1, 0, 0), std::back_inserter(path)),
                     "no source was given");
   AG_EXPECT_INVALID(AG::trace_anisotropic_geodesic_path_on_mesh(f, iso, src, s, std::back_inserter(path),
-                                                                CGAL::parameters::accuracy(-1.0)),
-                    "accuracy");
+                                                                AG::parameters::path_step(-1.0)),
+                    "path_step");
   // A target on the source's own component is reached.
   const auto r = AG::trace_anisotropic_geodesic_path_on_mesh(f, iso, src, Eigen::Vector3d(-s), std::back_inserter(path));
   EXPECT_TRUE(r.reached) << r.reason;

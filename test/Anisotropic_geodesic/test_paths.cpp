@@ -578,8 +578,8 @@ TYPED_TEST(Paths, InvalidInputNamesThePoint)
   AG_EXPECT_INVALID(AG::trace_anisotropic_geodesic_path(c.field, c.metric, std::vector<C>{C(3, 0)}, c.target, out),
                     "source 0 (3, 0) is outside the domain");
   AG_EXPECT_INVALID(AG::trace_anisotropic_geodesic_path(c.field, c.metric, sources, c.target, out,
-                                                        CGAL::parameters::accuracy(-1.0)),
-                    "accuracy");
+                                                        AG::parameters::path_step(-1.0)),
+                    "path_step");
   // A field solved with a stop distance leaves the far corner unreached.
   AG::Fast_iterative_method<typename T::Grid, typename T::Constant, CGAL::Sequential_tag> fim(c.grid, c.metric);
   fim.add_source(c.source);

@@ -364,7 +364,7 @@ TYPED_TEST(Segmentation, SphereRadiiClosedForm)
   const Mc mc(s, FT(delta));
   const double antipodal = pi * R * std::sqrt(delta + 1 / R);
   AG::Shape_cluster_segmentation<Grid, Mc, CGAL::Sequential_tag> seg(grid, mc);
-  for(AG::Shape_cluster_radius reading : {AG::Shape_cluster_radius::per_seed, AG::Shape_cluster_radius::global}) {
+  for(AG::Shape_cluster_radius reading : {AG::Shape_cluster_radius::PER_SEED, AG::Shape_cluster_radius::GLOBAL}) {
     AG::Shape_cluster_options<FT> o;
     o.radius = reading;
     o.number_of_levels = 2;
@@ -381,7 +381,7 @@ TYPED_TEST(Segmentation, SphereRadiiClosedForm)
           EXPECT_EQ(r.label(0, typename Grid::Node_index(n)), c.parent);
         }
     }
-    std::cout << "sphere (" << (reading == AG::Shape_cluster_radius::per_seed ? "per seed" : "global")
+    std::cout << "sphere (" << (reading == AG::Shape_cluster_radius::PER_SEED ? "per seed" : "global")
               << "): " << r.number_of_clusters(0) << " + " << r.number_of_clusters(1) << " clusters, "
               << r.statistics().solves << " solves\n";
   }
@@ -486,7 +486,7 @@ TYPED_TEST(Segmentation, VoronoiEqualsSeparateSolves)
   const std::vector<FT> key = AG::parametric_gaussian_curvature_keys(s, grid);
   AG::Shape_cluster_segmentation<Grid, Mc, CGAL::Sequential_tag> seg(grid, mc);
   AG::Shape_cluster_options<FT> o;
-  o.radius = AG::Shape_cluster_radius::global;
+  o.radius = AG::Shape_cluster_radius::GLOBAL;
   const auto r = seg.segment(CGAL::make_property_map(key), o);
   const auto seeds = r.seeds(0);
   ASSERT_GE(seeds.size(), 3u);
@@ -743,7 +743,7 @@ TYPED_TEST(Segmentation, ImplicitBandSphere)
       cells[n] = FT(std::floor(std::abs(CGAL::to_double(band.coordinates(typename Grid::Node_index(n)).norm()) - R) / dx));
   AG::Shape_cluster_options<FT> o;
   o.number_of_levels = 2;
-  o.radius = AG::Shape_cluster_radius::global;  // one unbounded solve per region (the band solves are the costly ones)
+  o.radius = AG::Shape_cluster_radius::GLOBAL;  // one unbounded solve per region (the band solves are the costly ones)
   o.surface_nodes = [&](std::size_t n) { return cells[n] < FT(1); };
   AG::Shape_cluster_segmentation<Grid, Metric, CGAL::Sequential_tag> seg(band, mv);
   const auto r = seg.segment(CGAL::make_property_map(cells), o);
@@ -771,7 +771,7 @@ TYPED_TEST(Segmentation, ImplicitBandSphere)
   // The free function on the same band: the same finest labels.
   std::vector<int> labels2(band.number_of_slots(), -1);
   const auto r2 = AG::segment_into_shape_clusters<CGAL::Sequential_tag>(band, mv, CGAL::make_property_map(labels2),
-                                                  CGAL::parameters::threshold_distance(half).scalar_map(CGAL::make_property_map(cells)));
+                                                  AG::parameters::cluster_radius(half).scalar_map(CGAL::make_property_map(cells)));
   EXPECT_EQ(r2.number_of_levels(), 1);
   for(std::size_t n = 0; n < labels2.size(); ++n)
     if(band.is_node(typename Grid::Node_index(n))) {
@@ -836,7 +836,7 @@ TYPED_TEST(Segmentation, BadInput)
   AG_EXPECT_INVALID(seg.segment(CGAL::make_property_map(key)), "is NaN");
   std::vector<int> labels(grid.number_of_slots());
   AG_EXPECT_INVALID(AG::segment_into_shape_clusters(grid, iso, CGAL::make_property_map(labels),
-                                                    CGAL::parameters::threshold_distance(-2.0)),
+                                                    AG::parameters::cluster_radius(-2.0)),
                     "epsilon_0 = -2");
   // A valid run with an explicit radius: the plane patch of side 1 at radius 0.3.
   const auto r = with_eps({FT(0.3)});

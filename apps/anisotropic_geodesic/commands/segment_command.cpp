@@ -89,8 +89,8 @@ AG::Shape_cluster_options<double> read_cluster_options(const po::variables_map& 
   }
   if(vm.count("radius")) {
     const std::string r = vm["radius"].as<std::string>();
-    if(r == "per-seed") o.radius = AG::Shape_cluster_radius::per_seed;
-    else if(r == "global") o.radius = AG::Shape_cluster_radius::global;
+    if(r == "per-seed") o.radius = AG::Shape_cluster_radius::PER_SEED;
+    else if(r == "global") o.radius = AG::Shape_cluster_radius::GLOBAL;
     else throw Usage_error(bad_argument("radius", r, "per-seed or global"));
   }
   if(vm.count("fraction")) {
@@ -146,7 +146,7 @@ Mesh_segment_problem read_mesh_segment_problem(const po::variables_map& vm)
 
 std::string radius_name(AG::Shape_cluster_radius r)
 {
-  return r == AG::Shape_cluster_radius::global ? "global" : "per-seed";
+  return r == AG::Shape_cluster_radius::GLOBAL ? "global" : "per-seed";
 }
 
 Json statistics_json(const AG::Shape_cluster_statistics& s)
@@ -230,8 +230,8 @@ Json segment_surface(const Segment_problem& p, const Output_target& out)
   const double diagonal = bounding_box_diagonal(p.surface, grid);
   const double delta = effective_delta(p.metric, diagonal);
   prepare_output_directory(out.directory);
-  const auto mode = p.metric.mode == "paper" ? AG::Difference_curvature_mode::paper_literal
-                                             : AG::Difference_curvature_mode::normalised;
+  const auto mode = p.metric.mode == "paper" ? AG::Difference_curvature_mode::PAPER_LITERAL
+                                             : AG::Difference_curvature_mode::NORMALISED;
   // The signatures compare transported curvature differences (MDC, normalised by default) whatever
   // metric drives the waves.
   const MDC_metric mdc(p.surface, grid, delta, p.metric.delta_dc, mode, p.metric.exponent);

@@ -79,7 +79,7 @@ Json run_implicit_problem(const Implicit_problem& p, const Output_target& out, c
   }
   if(name == "torus") {
     const std::vector<double> v = implicit_values(spec, {"R", "r"}, {2, 1});
-    const AG::Implicit_torus<Traits> o(v[0], v[1], AG::Implicit_function_form::Signed_distance);
+    const AG::Implicit_torus<Traits> o(v[0], v[1], AG::Implicit_function_form::SIGNED_DISTANCE);
     domain["parameters"] = {{"R", v[0]}, {"r", v[1]}};
     domain["bounding_box"] = band::box_json(o.bounding_box());
     return run_band_problem(o, p, out, subcommand, domain, seconds_since(t0));

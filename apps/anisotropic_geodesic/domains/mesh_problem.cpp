@@ -259,8 +259,8 @@ public:
       info["delta_dc"] = m.delta_dc;
       info["mode"] = m.mode;
       const MDC_metric mdc(d_, cache_.get(m.rings, m.radius), delta, m.delta_dc,
-                           m.mode == "paper" ? AG::Difference_curvature_mode::paper_literal
-                                             : AG::Difference_curvature_mode::normalised,
+                           m.mode == "paper" ? AG::Difference_curvature_mode::PAPER_LITERAL
+                                             : AG::Difference_curvature_mode::NORMALISED,
                            m.exponent);
       return solve_with(mdc, info, t0);
     }

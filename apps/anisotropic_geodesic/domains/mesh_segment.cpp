@@ -58,8 +58,8 @@ Json segment_mesh(const Mesh_segment_problem& p, const Output_target& out)
   }
   // The signatures compare transported curvature differences (MDC) whatever metric drives the waves.
   const Mesh_MDC mdc(d, curvatures, delta, m.delta_dc,
-                     m.mode == "paper" ? AG::Difference_curvature_mode::paper_literal
-                                       : AG::Difference_curvature_mode::normalised,
+                     m.mode == "paper" ? AG::Difference_curvature_mode::PAPER_LITERAL
+                                       : AG::Difference_curvature_mode::NORMALISED,
                      m.exponent);
   std::string key_name;
   AG::Shape_clusters<Cli_mesh_domain> clusters = [&] {

@@ -107,8 +107,8 @@ public:
     Json info = metric_json(m, delta, diagonal_);
     if(m.type == "isotropic") return solve_with(Iso_metric(p_.surface), info);
     if(m.type == "curvature") return solve_with(MC_metric(p_.surface, delta, m.exponent), info);
-    const auto mode = m.mode == "paper" ? AG::Difference_curvature_mode::paper_literal
-                                        : AG::Difference_curvature_mode::normalised;
+    const auto mode = m.mode == "paper" ? AG::Difference_curvature_mode::PAPER_LITERAL
+                                        : AG::Difference_curvature_mode::NORMALISED;
     return solve_with(MDC_metric(p_.surface, grid_, delta, m.delta_dc, mode, m.exponent), info);
   }
 
@@ -289,8 +289,8 @@ Json surface_curvature(const Any_surface& s, const std::array<double, 2>& uv, co
   j["exponent"] = m.exponent;
   j["MC"] = {{"tangent", matrix_json(AG::curvature_tangent_tensor(g, delta, m.exponent))},
              {"uv", matrix_json(AG::curvature_parameter_tensor(g, delta, m.exponent))}};
-  const auto mode = m.mode == "paper" ? AG::Difference_curvature_mode::paper_literal
-                                      : AG::Difference_curvature_mode::normalised;
+  const auto mode = m.mode == "paper" ? AG::Difference_curvature_mode::PAPER_LITERAL
+                                      : AG::Difference_curvature_mode::NORMALISED;
   const MDC_metric mdc(s, grid, delta, m.delta_dc, mode, m.exponent);
   const auto n = nearest_node(grid, UV(uv[0], uv[1]));
   const UV x = grid.coordinates(n);

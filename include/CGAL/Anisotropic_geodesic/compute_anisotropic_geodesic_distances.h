@@ -7,6 +7,7 @@
 #define CGAL_ANISOTROPIC_GEODESIC_COMPUTE_ANISOTROPIC_GEODESIC_DISTANCES_H
 
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
+#include <CGAL/Anisotropic_geodesic/Solver/internal/fim_named_parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -36,23 +37,23 @@ Voronoi diagram of the sources.
 \param np an optional sequence of named parameters among the ones listed below
 
 \cgalNamedParamsBegin
-  \cgalParamNBegin{accuracy}
-    \cgalParamDescription{the tolerance of `Fim_options::tolerance`}
+  \cgalParamNBegin{tolerance}
+    \cgalParamDescription{`Fim_options::tolerance`: a node whose value drops by more is revisited}
     \cgalParamType{`FT`}
     \cgalParamDefault{1e-12}
   \cgalParamNEnd
-  \cgalParamNBegin{threshold_distance}
-    \cgalParamDescription{the stop distance: nodes farther stay unreached}
+  \cgalParamNBegin{stop_distance}
+    \cgalParamDescription{`Fim_options::stop_distance`: nodes farther stay unreached}
     \cgalParamType{`FT`}
     \cgalParamDefault{no limit}
   \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
-    \cgalParamDescription{the cap on the outer iterations}
+    \cgalParamDescription{`Fim_options::max_iterations`, the cap on the outer iterations}
     \cgalParamType{`std::size_t`}
     \cgalParamDefault{no cap}
   \cgalParamNEnd
   \cgalParamNBegin{callback}
-    \cgalParamDescription{a progress callback `bool(const Fim_progress&)`; returning `false` stops the solve}
+    \cgalParamDescription{`Fim_options::progress`, a callback `bool(const Fim_progress&)`; returning `false` stops the solve}
     \cgalParamType{a functor}
     \cgalParamDefault{none}
   \cgalParamNEnd
@@ -62,21 +63,12 @@ Voronoi diagram of the sources.
 \throws Invalid_input on invalid input (see `Fast_iterative_method`)
 */
 template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class Discretization, class TensorField,
-          class PointRange, class NamedParameters = parameters::Default_named_parameters>
+          class PointRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Distance_field<Discretization>
 compute_anisotropic_geodesic_distances(const Discretization& d, const TensorField& m, const PointRange& sources,
-                                       const NamedParameters& np = parameters::default_values())
+                                       const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  typedef typename Discretization::FT FT;
-  Fim_options<FT> o;
-  o.tolerance = choose_parameter(get_parameter(np, internal_np::accuracy), o.tolerance);
-  o.stop_distance = choose_parameter(get_parameter(np, internal_np::threshold_distance), o.stop_distance);
-  o.max_iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), o.max_iterations);
-  auto cb = get_parameter(np, internal_np::callback);
-  if constexpr(!std::is_same<decltype(cb), internal_np::Param_not_found>::value)
-    o.progress = cb;
+  const Fim_options<typename Discretization::FT> o = internal::fim_options_from_named_parameters<typename Discretization::FT>(np);
   Fast_iterative_method<Discretization, TensorField, ConcurrencyTag> fim(d, m);
   int label = 0;
   for(const auto& p : sources)

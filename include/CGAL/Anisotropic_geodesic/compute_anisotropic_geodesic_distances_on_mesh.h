@@ -11,6 +11,7 @@
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
 #include <CGAL/Anisotropic_geodesic/Local_update/Triangle_mesh_hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
+#include <CGAL/Anisotropic_geodesic/Solver/internal/fim_named_parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -65,23 +66,23 @@ Voronoi diagram of the sources. Vertices of a connected component without a sour
 \param np an optional sequence of named parameters among the ones listed below
 
 \cgalNamedParamsBegin
-  \cgalParamNBegin{accuracy}
-    \cgalParamDescription{the tolerance of `Fim_options::tolerance`}
+  \cgalParamNBegin{tolerance}
+    \cgalParamDescription{`Fim_options::tolerance`: a node whose value drops by more is revisited}
     \cgalParamType{`FT`}
     \cgalParamDefault{1e-12}
   \cgalParamNEnd
-  \cgalParamNBegin{threshold_distance}
-    \cgalParamDescription{the stop distance: vertices farther stay unreached}
+  \cgalParamNBegin{stop_distance}
+    \cgalParamDescription{`Fim_options::stop_distance`: vertices farther stay unreached}
     \cgalParamType{`FT`}
     \cgalParamDefault{no limit}
   \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
-    \cgalParamDescription{the cap on the outer iterations}
+    \cgalParamDescription{`Fim_options::max_iterations`, the cap on the outer iterations}
     \cgalParamType{`std::size_t`}
     \cgalParamDefault{no cap}
   \cgalParamNEnd
   \cgalParamNBegin{callback}
-    \cgalParamDescription{a progress callback `bool(const Fim_progress&)`; returning `false` stops the solve}
+    \cgalParamDescription{`Fim_options::progress`, a callback `bool(const Fim_progress&)`; returning `false` stops the solve}
     \cgalParamType{a functor}
     \cgalParamDefault{none}
   \cgalParamNEnd
@@ -91,22 +92,13 @@ Voronoi diagram of the sources. Vertices of a connected component without a sour
 \throws Invalid_input if `sources` is empty, and as `Fast_iterative_method`
 */
 template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class Domain, class TensorField,
-          class VertexRange, class VertexDistanceMap, class NamedParameters = parameters::Default_named_parameters>
+          class VertexRange, class VertexDistanceMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Distance_field<Domain>
 compute_anisotropic_geodesic_distances_on_mesh(const Domain& d, const TensorField& m, const VertexRange& sources,
                                                VertexDistanceMap vertex_distance_map,
-                                               const NamedParameters& np = parameters::default_values())
+                                               const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
-  typedef typename Domain::FT FT;
-  Fim_options<FT> o;
-  o.tolerance = choose_parameter(get_parameter(np, internal_np::accuracy), o.tolerance);
-  o.stop_distance = choose_parameter(get_parameter(np, internal_np::threshold_distance), o.stop_distance);
-  o.max_iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), o.max_iterations);
-  auto cb = get_parameter(np, internal_np::callback);
-  if constexpr(!std::is_same<decltype(cb), internal_np::Param_not_found>::value)
-    o.progress = cb;
+  const Fim_options<typename Domain::FT> o = internal::fim_options_from_named_parameters<typename Domain::FT>(np);
   Fast_iterative_method<Domain, TensorField, ConcurrencyTag> fim(d, m);
   int label = 0;
   for(const auto& v : sources)

@@ -9,13 +9,12 @@
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Geometry/Implicit_geometry.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
+#include <CGAL/Anisotropic_geodesic/internal/optional_members.h>
+#include <CGAL/Anisotropic_geodesic/internal/parallel_for.h>
 
 #include <CGAL/number_utils.h>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
+#include <CGAL/tags.h>
 
 #include <Eigen/Core>
 
@@ -38,41 +37,13 @@ namespace Anisotropic_geodesic {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-// Whether the oracle bounds f and |grad f| over a box (`Bspline_volume_oracle::bounds_on_box()`).
-template <class Oracle, class = void>
-struct Has_bounds_on_box : std::false_type {};
-template <class Oracle>
-struct Has_bounds_on_box<Oracle, std::void_t<decltype(std::declval<const Oracle&>().bounds_on_box(
-                                     std::declval<const typename Oracle::Vector&>(),
-                                     std::declval<const typename Oracle::Vector&>(), std::declval<typename Oracle::FT&>(),
-                                     std::declval<typename Oracle::FT&>(), std::declval<typename Oracle::FT&>()))>>
-  : std::true_type {};
-
 // Value and gradient of the oracle: its optional `value_and_gradient()` if it has one (the same
 // values without the Hessian), else `derivatives()`.
-template <class Oracle, class = void>
-struct Has_value_and_gradient : std::false_type {};
-template <class Oracle>
-struct Has_value_and_gradient<Oracle, std::void_t<decltype(std::declval<const Oracle&>().value_and_gradient(
-                                          std::declval<const typename Oracle::Vector&>(),
-                                          std::declval<typename Oracle::FT&>(), std::declval<typename Oracle::Vector&>()))>>
-  : std::true_type {};
-
-// Whether the oracle evaluates tensor-product lattices of up to 8^3 nodes at once.
-template <class Oracle, class = void>
-struct Has_values_and_gradients_on_lattice : std::false_type {};
-template <class Oracle>
-struct Has_values_and_gradients_on_lattice<
-    Oracle, std::void_t<decltype(std::declval<const Oracle&>().values_and_gradients_on_lattice(
-                std::declval<const typename Oracle::FT*>(), 0, std::declval<const typename Oracle::FT*>(), 0,
-                std::declval<const typename Oracle::FT*>(), 0, std::declval<typename Oracle::FT*>(),
-                std::declval<typename Oracle::Vector*>()))>> : std::true_type {};
-
 template <class Oracle>
 void value_and_gradient(const Oracle& oracle, const typename Oracle::Vector& x, typename Oracle::FT& f,
                         typename Oracle::Vector& gradient)
 {
-  if constexpr(Has_value_and_gradient<Oracle>::value) {
+  if constexpr(has_member<optional_member::value_and_gradient, Oracle>) {
     oracle.value_and_gradient(x, f, gradient);
   } else {
     typename Oracle::Matrix H;
@@ -115,10 +86,11 @@ struct Implicit_band_options
   `+infinity` disables the culling (every node of the bounding grid is evaluated).
   */
   FT lipschitz = FT(1.5);
-  /// Whether the nodes of the candidate bricks are evaluated, and the bricks culled with the
-  /// oracle's `bounds_on_box()` if it has one, on TBB threads (when TBB is linked; the oracle is
-  /// then called from several threads at once). The band is the same either way.
+  /// \cond SKIP_IN_MANUAL
+  // Deprecated: `false` runs serially whatever the `ConcurrencyTag` of `make_implicit_band()`,
+  // which is the one choice of threads now (pass `CGAL::Sequential_tag`).
   bool parallel = true;
+  /// \endcond
 };
 
 /*!
@@ -158,6 +130,12 @@ and only the nodes of the remaining bricks are evaluated; an oracle that bounds 
 Time: `O(N^3 / 512)` evaluations (or box bounds) for the culling plus one per node of the
 candidate bricks, and a cheap look-up per node of the bounding grid.
 
+With a parallel `ConcurrencyTag` the nodes of the candidate bricks are evaluated, and the bricks
+culled with the oracle's `bounds_on_box()` if it has one, on TBB threads (the oracle is then
+called from several threads at once); the band is the same either way.
+
+\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or `CGAL::Parallel_if_available_tag`
+(the default: parallel when TBB is linked)
 \tparam Oracle a model of `ImplicitSurfaceOracle_3`
 \param oracle the implicit surface
 \param N the number of nodes along the longest axis of the bounding box, at least 3
@@ -167,7 +145,7 @@ candidate bricks, and a cheap look-up per node of the bounding grid.
 degenerate or not finite, or if the band is empty (the iso-surface does not cross the box, or
 the grid is too coarse to have a node within `h dx` of it).
 */
-template <class Oracle>
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class Oracle>
 Regular_grid_3<typename Oracle::Traits>
 make_implicit_band(const Oracle& oracle, int N,
                    const Implicit_band_options<typename Oracle::FT>& options = Implicit_band_options<typename Oracle::FT>(),
@@ -185,15 +163,12 @@ make_implicit_band(const Oracle& oracle, int N,
     throw Invalid_input("make_implicit_band: N = " + std::to_string(N) + " nodes along the longest axis; at least 3 are needed");
   const double hw = CGAL::to_double(options.half_width), lip = CGAL::to_double(options.lipschitz);
   if(!std::isfinite(hw) || !(hw > 0)) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "make_implicit_band: band half-width h = " << hw << " cells must be finite and positive";
-    throw Invalid_input(s.str());
+    throw Invalid_input(internal::precise_error_message("make_implicit_band: band half-width h = ", hw,
+        " cells must be finite and positive"));
   }
   if(!(lip >= 0)) {
-    std::ostringstream s;
-    s << "make_implicit_band: culling factor " << lip << " must be >= 0 (or +infinity)";
-    throw Invalid_input(s.str());
+    throw Invalid_input(internal::error_message("make_implicit_band: culling factor ", lip,
+        " must be >= 0 (or +infinity)"));
   }
   const std::pair<Vector, Vector> box = oracle.bounding_box();
   FT L(0);
@@ -201,11 +176,9 @@ make_implicit_band(const Oracle& oracle, int N,
     const FT side = box.second[a] - box.first[a];
     if(!std::isfinite(CGAL::to_double(box.first[a])) || !std::isfinite(CGAL::to_double(box.second[a])) ||
        !(side > FT(0))) {
-      std::ostringstream s;
-      s.precision(17);
-      s << "make_implicit_band: the bounding box of the oracle is [" << CGAL::to_double(box.first[a]) << ", "
-        << CGAL::to_double(box.second[a]) << "] along axis " << a << "; it must be finite and non-empty";
-      throw Invalid_input(s.str());
+      throw Invalid_input(internal::precise_error_message("make_implicit_band: the bounding box of the oracle is [",
+                              CGAL::to_double(box.first[a]), ", ", CGAL::to_double(box.second[a]), "] along axis ", a,
+                              "; it must be finite and non-empty"));
     }
     L = (std::max)(L, side);
   }
@@ -241,20 +214,14 @@ make_implicit_band(const Oracle& oracle, int N,
     }
   };
   auto finite = [](const FT& v) { return std::isfinite(CGAL::to_double(v)); };
-  // f(i) for i < n, on TBB threads with `options.parallel` (the bricks are independent).
+  // f(i) for i < n, on TBB threads with a parallel ConcurrencyTag (the bricks are independent;
+  // an exception is that of the smallest brick that throws).
   auto for_each_brick = [&](std::size_t n, const auto& f) {
-#ifdef CGAL_LINKED_WITH_TBB
-    if(options.parallel) {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& r) {
-        for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
-      });
-      return;
-    }
-#endif
-    for(std::size_t i = 0; i < n; ++i) f(i);
+    if(options.parallel) internal::parallel_for<ConcurrencyTag>(n, f);
+    else internal::parallel_for<CGAL::Sequential_tag>(n, f);
   };
   if(cull) {
-    if constexpr(internal::Has_bounds_on_box<Oracle>::value) {
+    if constexpr(internal::has_member<internal::optional_member::bounds_on_box, Oracle>) {
       // Exact: bounds of F and |grad F| over the brick's box.
       for_each_brick(total, [&](std::size_t b) {
         std::array<int, 3> i0, i1;
@@ -349,7 +316,7 @@ make_implicit_band(const Oracle& oracle, int N,
     auto rule = [&](int l, const FT& f, const Vector& g) {
       if(CGAL::abs(f - iso) <= width * sqrt(g.squaredNorm())) out[std::size_t(l >> 6)] |= std::uint64_t(1) << (l & 63);
     };
-    if constexpr(internal::Has_values_and_gradients_on_lattice<Oracle>::value) {
+    if constexpr(internal::has_member<internal::optional_member::values_and_gradients_on_lattice, Oracle>) {
       // The brick's nodes at once (the same values as node by node).
       FT c[3][8];
       int n[3];
@@ -424,12 +391,9 @@ make_implicit_band(const Oracle& oracle, int N,
   } catch(const Invalid_input& e) {
     if(std::string(e.what()).find("empty") == std::string::npos)
       throw;
-    std::ostringstream s;
-    s.precision(17);
-    s << "make_implicit_band: the band |F| / |grad F| <= " << hw << " cells (dx = " << CGAL::to_double(dx)
-      << ") of the grid " << sizes[0] << " x " << sizes[1] << " x " << sizes[2]
-      << " is empty: the iso-surface f = " << CGAL::to_double(iso) << " does not cross the bounding box";
-    throw Invalid_input(s.str());
+    throw Invalid_input(internal::precise_error_message("make_implicit_band: the band |F| / |grad F| <= ", hw,
+        " cells (dx = ", CGAL::to_double(dx), ") of the grid ", sizes[0], " x ", sizes[1], " x ", sizes[2],
+        " is empty: the iso-surface f = ", CGAL::to_double(iso), " does not cross the bounding box"));
   }
 }
 
@@ -504,12 +468,9 @@ typename Oracle::Vector project_onto_iso_surface(const Oracle& oracle, const typ
                         " did not converge (last iterate " + internal::point_to_string_3(p) + ")");
   const FT moved = sqrt((p - x).squaredNorm());
   if(moved > limit) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "project_onto_iso_surface: the point " << internal::point_to_string_3(x)
-      << " is not near the surface: its projection " << internal::point_to_string_3(p) << " is "
-      << CGAL::to_double(moved) << " away (limit " << CGAL::to_double(limit) << ")";
-    throw Invalid_input(s.str());
+    throw Invalid_input(internal::precise_error_message("project_onto_iso_surface: the point ",
+        internal::point_to_string_3(x), " is not near the surface: its projection ", internal::point_to_string_3(p),
+        " is ", CGAL::to_double(moved), " away (limit ", CGAL::to_double(limit), ")"));
   }
   return p;
 }

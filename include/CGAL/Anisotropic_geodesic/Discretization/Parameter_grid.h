@@ -8,6 +8,8 @@
 
 #include <CGAL/Anisotropic_geodesic/Discretization/Regular_grid.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
+#include <CGAL/Anisotropic_geodesic/internal/optional_members.h>
 
 #include <array>
 #include <sstream>
@@ -20,15 +22,11 @@ namespace Anisotropic_geodesic {
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-template <class S, class = void>
-struct Has_poles_member : std::false_type {};
-template <class S>
-struct Has_poles_member<S, std::void_t<decltype(std::declval<const S&>().has_poles(0))>> : std::true_type {};
 
 template <class S>
 bool surface_has_poles(const S& s, int axis)
 {
-  if constexpr(Has_poles_member<S>::value) return s.has_poles(axis);
+  if constexpr(has_member<optional_member::has_poles, S>) return s.has_poles(axis);
   else return false;
 }
 
@@ -65,10 +63,8 @@ Regular_grid<typename Surface::Traits, 2> make_parameter_grid(const Surface& sur
     const FT lo = surface.parameter_min(a), length = surface.parameter_max(a) - surface.parameter_min(a);
     const int minimum = surface.is_periodic(a) ? 3 : 2;
     if(n[a] < minimum) {
-      std::ostringstream s;
-      s << "make_parameter_grid: " << n[a] << " nodes along " << (a == 0 ? "u" : "v")
-        << "; at least " << minimum << " are needed";
-      throw Invalid_input(s.str());
+      throw Invalid_input(internal::error_message("make_parameter_grid: ", n[a], " nodes along ",
+                              (a == 0 ? "u" : "v"), "; at least ", minimum, " are needed"));
     }
     if(surface.is_periodic(a)) {
       periodic[a] = true;

@@ -7,6 +7,8 @@
 #define CGAL_ANISOTROPIC_GEODESIC_DISCRETIZATION_REGULAR_GRID_H
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
+#include <CGAL/Anisotropic_geodesic/internal/optional_members.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
@@ -158,10 +160,9 @@ public:
        poles.azimuth_axis < 0 || poles.azimuth_axis > 1)
       throw Invalid_input("Regular_grid: poles need a 2D grid with a polar axis and an azimuthal axis (0 and 1)");
     if(sizes[poles.azimuth_axis] % 2 != 0) {
-      std::ostringstream s;
-      s << "Regular_grid: the azimuthal axis of a grid with poles has " << sizes[poles.azimuth_axis]
-        << " nodes; an even number is needed (the node across a pole is half a turn away)";
-      throw Invalid_input(s.str());
+      throw Invalid_input(internal::error_message("Regular_grid: the azimuthal axis of a grid with poles has ",
+                              sizes[poles.azimuth_axis],
+                              " nodes; an even number is needed (the node across a pole is half a turn away)"));
     }
     Regular_grid g;
     g.pole_axis_ = poles.polar_axis;
@@ -556,13 +557,6 @@ public:
 private:
   Regular_grid() = default;
 
-  // Whether a node predicate also answers for whole bricks (`may_keep_brick`).
-  template <class K, class = void>
-  struct Has_brick_filter : std::false_type {};
-  template <class K>
-  struct Has_brick_filter<K, std::void_t<decltype(std::declval<const K&>().may_keep_brick(std::declval<const Grid_index&>()))>>
-      : std::true_type {};
-
   Node_index slot_of(const Grid_index& idx) const
   {
     std::size_t b = 0, stride = 1;
@@ -592,22 +586,17 @@ private:
     for(int a = 0; a < D; ++a) {
       const int minimum = periodic_[a] ? 3 : 2;
       if(sizes_[a] < minimum) {
-        std::ostringstream s;
-        s << "Regular_grid: axis " << a << " has " << sizes_[a] << " nodes; at least " << minimum
-          << (periodic_[a] ? " are needed on a periodic axis" : " are needed");
-        throw Invalid_input(s.str());
+        throw Invalid_input(internal::error_message("Regular_grid: axis ", a, " has ", sizes_[a], " nodes; at least ",
+                                minimum, (periodic_[a] ? " are needed on a periodic axis" : " are needed")));
       }
       double h = CGAL::to_double(spacing_[a]);
       if(!(std::isfinite(h) && h > 0)) {
-        std::ostringstream s;
-        s << "Regular_grid: spacing along axis " << a << " is " << h
-          << "; it must be finite and positive";
-        throw Invalid_input(s.str());
+        throw Invalid_input(internal::error_message("Regular_grid: spacing along axis ", a, " is ", h,
+                                "; it must be finite and positive"));
       }
       if(!std::isfinite(CGAL::to_double(origin_[a]))) {
-        std::ostringstream s;
-        s << "Regular_grid: origin coordinate " << a << " is " << CGAL::to_double(origin_[a]);
-        throw Invalid_input(s.str());
+        throw Invalid_input(internal::error_message("Regular_grid: origin coordinate ", a, " is ",
+            CGAL::to_double(origin_[a])));
       }
       nbricks_[a] = (sizes_[a] + block_side - 1) >> block_bits;
       total_bricks *= std::size_t(nbricks_[a]);
@@ -627,7 +616,7 @@ private:
         bidx[a] = int(r % std::size_t(nbricks_[a])) << block_bits;
         r /= std::size_t(nbricks_[a]);
       }
-      if constexpr(Has_brick_filter<Keep>::value)
+      if constexpr(internal::has_member<internal::optional_member::may_keep_brick, Keep, Grid_index>)
         if(!keep.may_keep_brick(static_cast<const Grid_index&>(bidx))) continue;
       std::size_t count = 0;
       for(std::size_t l = 0; l < block_size; ++l) {

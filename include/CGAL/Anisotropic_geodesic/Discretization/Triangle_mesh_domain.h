@@ -8,6 +8,7 @@
 
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -117,10 +118,8 @@ public:
 
   /// The index of no node.
   static constexpr Node_index null_node = (std::numeric_limits<Node_index>::max)();
-  /// The number of slots per block. Measured on CGAL's cactus Loop-subdivided to 158k vertices
-  /// (isotropic solve, 2 threads): blocks of 64 vertices take 116 ms and 730k updates, of 256
-  /// vertices 78 ms and 639k updates (fewer messages between blocks, fewer block visits), of 512
-  /// about the same as 256 with half the blocks to share among threads.
+  /// The number of slots per block: larger blocks exchange fewer messages, smaller ones share
+  /// better among threads (the manual's section Performance has the measurements).
   static constexpr std::size_t block_size = 256;
   /// The largest ring this class stores (the positions of `Ring_triangle` are bytes).
   static constexpr std::size_t max_ring_size = 255;
@@ -370,9 +369,8 @@ private:
         ++deg;
       }
       if(deg != 3) {
-        std::ostringstream s;
-        s << "Triangle_mesh_domain: " << face_name(f) << " has " << deg << " vertices; only triangles are supported";
-        throw Invalid_input(s.str());
+        throw Invalid_input(internal::error_message("Triangle_mesh_domain: ", face_name(f), " has ", deg,
+                                " vertices; only triangles are supported"));
       }
     }
     // Vertices: finite, not isolated, manifold (the fan around the vertex holds every
@@ -396,16 +394,12 @@ private:
       }
       // A second border halfedge in the cycle: the cycle joins several fans through the border.
       if(fan != incoming[get(vimap_, v)] || borders > 1) {
-        std::ostringstream s;
-        s << "Triangle_mesh_domain: " << vertex_name(v) << " is non-manifold (its " << incoming[get(vimap_, v)]
-          << " incident edges form more than one fan)";
-        throw Invalid_input(s.str());
+        throw Invalid_input(internal::error_message("Triangle_mesh_domain: ", vertex_name(v), " is non-manifold (its ",
+            incoming[get(vimap_, v)], " incident edges form more than one fan)"));
       }
       if(fan > max_ring_size) {
-        std::ostringstream s;
-        s << "Triangle_mesh_domain: " << vertex_name(v) << " has " << fan << " neighbours (at most "
-          << max_ring_size << ")";
-        throw Invalid_input(s.str());
+        throw Invalid_input(internal::error_message("Triangle_mesh_domain: ", vertex_name(v), " has ", fan,
+            " neighbours (at most ", max_ring_size, ")"));
       }
     }
     // Degenerate faces: collinear vertices (the kernel's predicate), or a zero cross product

@@ -7,9 +7,11 @@
 #define CGAL_ANISOTROPIC_GEODESIC_DOMAIN_BSPLINE_VOLUME_ORACLE_H
 
 #include <CGAL/number_utils.h>
+#include <CGAL/tags.h>
 
 #include <CGAL/Anisotropic_geodesic/Domain/Volume_image.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 #include <CGAL/Anisotropic_geodesic/internal/cubic_bspline.h>
 #include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
 
@@ -125,15 +127,20 @@ public:
   /// @{
 
   /*!
-  Builds the spline of `image` and the surface \f$ s = \f$ `iso`.
+  Builds the spline of `image` and the surface \f$ s = \f$ `iso`. The prefilter runs on TBB
+  threads with a parallel `ConcurrencyTag` (`CGAL::Parallel_tag`, or the default
+  `CGAL::Parallel_if_available_tag` when TBB is linked), serially with `CGAL::Sequential_tag`; the
+  coefficients are the same.
+  \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` or `CGAL::Parallel_if_available_tag`
   \throws Invalid_input if the image has fewer than 2 voxels along an axis, `iso` is not finite
   or not strictly inside the range of the voxel values (the surface would be empty), or
   `options.smoothing_sigma` is negative or not finite. The messages name the image's
   `source()`.
   */
-  template <class ImageFT, class Value>
+  template <class ImageFT, class Value, class ConcurrencyTag = CGAL::Parallel_if_available_tag>
   Bspline_volume_oracle(const Volume_image<ImageFT, Value>& image, FT iso,
-                        const Bspline_volume_options& options = Bspline_volume_options())
+                        const Bspline_volume_options& options = Bspline_volume_options(),
+                        ConcurrencyTag = ConcurrencyTag())
     : options_(options)
   {
     const std::string who =
@@ -141,25 +148,20 @@ public:
     for(int a = 0; a < 3; ++a) {
       n_[a] = image.dimensions()[a];
       if(n_[a] < 2) {
-        std::ostringstream os;
-        os << who << ": the image needs at least 2 voxels along each axis, got " << image.nx() << " x " << image.ny()
-           << " x " << image.nz();
-        throw Invalid_input(os.str());
+        throw Invalid_input(internal::error_message(who, ": the image needs at least 2 voxels along each axis, got ",
+            image.nx(), " x ", image.ny(), " x ", image.nz()));
       }
     }
     const double c = CGAL::to_double(iso);
     const std::pair<Value, Value> range = image.value_range();
     const double lo = double(range.first), hi = double(range.second);
     if(!std::isfinite(c) || !(lo < c && c < hi)) {
-      std::ostringstream os;
-      os << who << ": iso-value " << c << " is not strictly inside the data range [" << lo << ", " << hi
-         << "]: the iso-surface would be empty";
-      throw Invalid_input(os.str());
+      throw Invalid_input(internal::error_message(who, ": iso-value ", c, " is not strictly inside the data range [",
+          lo, ", ", hi, "]: the iso-surface would be empty"));
     }
     if(!(std::isfinite(options.smoothing_sigma) && options.smoothing_sigma >= 0)) {
-      std::ostringstream os;
-      os << who << ": smoothing_sigma must be finite and >= 0, got " << options.smoothing_sigma;
-      throw Invalid_input(os.str());
+      throw Invalid_input(internal::error_message(who, ": smoothing_sigma must be finite and >= 0, got ",
+          options.smoothing_sigma));
     }
     sign_ = options.inside_is_above_iso ? 1.0 : -1.0;
     iso_ = sign_ * c;
@@ -179,7 +181,7 @@ public:
       box_.second[k] = FT(CGAL::to_double(box.second[k]));
     }
 
-    build_coefficients(image);
+    build_coefficients<ConcurrencyTag>(image);
   }
 
   /// @}
@@ -255,10 +257,8 @@ public:
   {
     if(!(nx >= 1 && nx <= 8 && ny >= 1 && ny <= 8 && nz >= 1 && nz <= 8)) {
       const char axis = nx < 1 || nx > 8 ? 'x' : (ny < 1 || ny > 8 ? 'y' : 'z');
-      std::ostringstream os;
-      os << "Bspline_volume_oracle::values_and_gradients_on_lattice: " << axis << " size "
-         << (axis == 'x' ? nx : (axis == 'y' ? ny : nz)) << " is not between 1 and 8";
-      throw Invalid_input(os.str());
+      throw Invalid_input(internal::error_message("Bspline_volume_oracle::values_and_gradients_on_lattice: ", axis,
+          " size ", (axis == 'x' ? nx : (axis == 'y' ? ny : nz)), " is not between 1 and 8"));
     }
     const FT* coords[3] = {xs, ys, zs};
     const int n[3] = {nx, ny, nz};
@@ -439,7 +439,7 @@ public:
   /// @}
 
 private:
-  template <class ImageFT, class Value>
+  template <class ConcurrencyTag, class ImageFT, class Value>
   void build_coefficients(const Volume_image<ImageFT, Value>& image)
   {
     // Padded by one voxel on each side with mirrored coefficients, so that the 4 x 4 x 4 support of
@@ -480,14 +480,14 @@ private:
         const double h = CGAL::to_double(image.spacing()[a]);
         const std::vector<double> kernel = internal::gaussian_kernel(options_.smoothing_sigma / h);
         if(kernel.size() > 1)
-          internal::for_each_line(c, dims, cs, a, dims[a] + kernel.size(), [&kernel](double* q, std::size_t n, double* tmp) {
+          internal::for_each_line<ConcurrencyTag>(c, dims, cs, a, dims[a] + kernel.size(), [&kernel](double* q, std::size_t n, double* tmp) {
             internal::convolve_lines<internal::Batch_lines>(q, n, kernel, tmp);
           });
       }
     }
     if(options_.interpolating)
       for(int a = 0; a < 3; ++a)
-        internal::for_each_line(c, dims, cs, a, dims[a], [](double* q, std::size_t n, double* tmp) {
+        internal::for_each_line<ConcurrencyTag>(c, dims, cs, a, dims[a], [](double* q, std::size_t n, double* tmp) {
           internal::bspline_prefilter_lines<internal::Batch_lines>(q, n, tmp);
         });
 

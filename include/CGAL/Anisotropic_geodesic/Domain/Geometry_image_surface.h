@@ -170,9 +170,9 @@ public:
   characteristic other than 1: a handle or several components), or if the parameterizer fails
   (its message is given).
   */
-  template <class TriangleMesh, class NamedParameters = parameters::Default_named_parameters>
+  template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Geometry_image_surface(const TriangleMesh& tm, int resolution = 65,
-                                  const NamedParameters& np = parameters::default_values())
+                                  const NamedParameters& np = CGAL::parameters::default_values())
     : Base(FT(0), FT(1), false, FT(0), FT(1), false), n_(resolution), spline_(build(tm, resolution, np))
   {
   }
@@ -215,8 +215,8 @@ private:
   {
     namespace SMP = CGAL::Surface_mesh_parameterization;
     namespace PMP = CGAL::Polygon_mesh_processing;
-    using parameters::choose_parameter;
-    using parameters::get_parameter;
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
     typedef typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type VPM;
     typedef typename boost::property_traits<VPM>::value_type Mesh_point;
     typedef typename CGAL::Kernel_traits<Mesh_point>::Kernel MK;
@@ -233,10 +233,10 @@ private:
 
     // A copy as a Surface_mesh: the parameterizer needs a mutable mesh with a uv map; the vertex
     // correspondence keeps the parameters of the caller's vertices.
-    const VPM vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, tm));
+    const VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(vertex_point, tm));
     SM sm;
     std::vector<std::pair<tm_vertex, sm_vertex>> v2v;
-    CGAL::copy_face_graph(tm, sm, parameters::vertex_point_map(vpm).vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
+    CGAL::copy_face_graph(tm, sm, CGAL::parameters::vertex_point_map(vpm).vertex_to_vertex_output_iterator(std::back_inserter(v2v)));
 
     // Topology: one border cycle and Euler characteristic 1.
     std::size_t cycles = 0;
@@ -310,14 +310,14 @@ private:
     typedef CGAL::AABB_face_graph_triangle_primitive<SM, UV3> Primitive;
     typedef CGAL::AABB_tree<CGAL::AABB_traits<MK, Primitive>> Tree;
     Tree tree;
-    PMP::build_AABB_tree(sm, tree, parameters::vertex_point_map(uv3));
+    PMP::build_AABB_tree(sm, tree, CGAL::parameters::vertex_point_map(uv3));
     tree.accelerate_distance_queries();
     typedef Eigen::Matrix<double, 3, 1> V3;
     std::vector<V3> s(std::size_t(N) * std::size_t(N));
     for(int j = 0; j < N; ++j)
       for(int i = 0; i < N; ++i) {
         const P3 q(double(i) / (N - 1), double(j) / (N - 1), 0);
-        const auto loc = PMP::locate_with_AABB_tree(q, tree, sm, parameters::vertex_point_map(uv3));
+        const auto loc = PMP::locate_with_AABB_tree(q, tree, sm, CGAL::parameters::vertex_point_map(uv3));
         const P3 p = PMP::construct_point(loc, sm);
         s[std::size_t(j) * N + i] = V3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
         if(!s[std::size_t(j) * N + i].allFinite())

@@ -8,6 +8,8 @@
 
 #include <CGAL/Anisotropic_geodesic/Domain/Implicit_surfaces.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
+#include <CGAL/Anisotropic_geodesic/internal/optional_members.h>
 
 #include <CGAL/number_utils.h>
 
@@ -21,22 +23,6 @@
 
 namespace CGAL {
 namespace Anisotropic_geodesic {
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-
-// Whether `F` has `void derivatives(const V&, FT&, V&, M&) const`.
-template <class F, class FT, class V, class M, class = void>
-struct Has_derivatives : std::false_type {};
-
-template <class F, class FT, class V, class M>
-struct Has_derivatives<F, FT, V, M,
-                       decltype(std::declval<const F&>().derivatives(std::declval<const V&>(), std::declval<FT&>(),
-                                                                     std::declval<V&>(), std::declval<M&>()))>
-  : std::true_type {};
-
-} // namespace internal
-/// \endcond
 
 /*!
 \ingroup PkgAnisotropicGeodesicDomains
@@ -98,11 +84,9 @@ public:
     internal::check_finite_parameter("Implicit_surface_from_functor", "iso-value", iso);
     for(int a = 0; a < 3; ++a)
       if(!std::isfinite(CGAL::to_double(lo_[a])) || !std::isfinite(CGAL::to_double(hi_[a])) || !(lo_[a] < hi_[a])) {
-        std::ostringstream s;
-        s.precision(17);
-        s << "Implicit_surface_from_functor: bounding box axis " << a << " is [" << CGAL::to_double(lo_[a])
-          << ", " << CGAL::to_double(hi_[a]) << "]; it must be finite and non-empty";
-        throw Invalid_input(s.str());
+        throw Invalid_input(internal::precise_error_message("Implicit_surface_from_functor: bounding box axis ", a,
+                                " is [", CGAL::to_double(lo_[a]), ", ", CGAL::to_double(hi_[a]),
+                                "]; it must be finite and non-empty"));
       }
   }
   /// @}
@@ -117,7 +101,8 @@ public:
   /// nested forward automatic differentiation otherwise (exact up to rounding, no step size).
   void derivatives(const Vector& x, FT& f, Vector& gradient, Matrix& hessian) const
   {
-    derivatives_impl(x, f, gradient, hessian, internal::Has_derivatives<F, FT, Vector, Matrix>());
+    constexpr bool supplied = internal::has_member<internal::optional_member::derivatives, F, FT, Vector, Matrix>;
+    derivatives_impl(x, f, gradient, hessian, std::integral_constant<bool, supplied>());
   }
 
   /// The iso-value.

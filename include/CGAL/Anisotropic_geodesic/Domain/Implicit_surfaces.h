@@ -35,9 +35,14 @@ enum class Implicit_function_form
 {
   /// `F` is a difference of squares: `R^2 - |x - c|^2` (sphere), `r^2 - d^2` (torus, `d` the
   /// distance to the core circle). No square root for the sphere; `|grad F| = 2 |x - c|`.
-  Squared,
+  SQUARED,
   /// `F` is the signed distance: `R - |x - c|` (sphere), `r - d` (torus); `|grad F| = 1`.
-  Signed_distance
+  SIGNED_DISTANCE,
+  /// \cond SKIP_IN_MANUAL
+  // The spellings before the package took CGAL's upper-case enumerators.
+  Squared [[deprecated("use Implicit_function_form::SQUARED")]] = SQUARED,
+  Signed_distance [[deprecated("use Implicit_function_form::SIGNED_DISTANCE")]] = SIGNED_DISTANCE
+  /// \endcond
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -95,7 +100,7 @@ public:
   \throws Invalid_input naming `R`, the center or the margin unless finite (and `R` positive).
   */
   Implicit_sphere(const Vector& center, const FT& R,
-                  Implicit_function_form form = Implicit_function_form::Squared, const FT& margin = FT(-1))
+                  Implicit_function_form form = Implicit_function_form::SQUARED, const FT& margin = FT(-1))
     : c_(center), R_(R), form_(form)
   {
     internal::check_positive_parameter("Implicit_sphere", "radius R", R);
@@ -113,7 +118,7 @@ public:
   FT value(const Vector& x) const
   {
     const Vector d = x - c_;
-    if(form_ == Implicit_function_form::Squared)
+    if(form_ == Implicit_function_form::SQUARED)
       return R_ * R_ - d.squaredNorm();
     using std::sqrt;
     return R_ - sqrt(d.squaredNorm());
@@ -124,7 +129,7 @@ public:
   void derivatives(const Vector& x, FT& f, Vector& gradient, Matrix& hessian) const
   {
     const Vector d = x - c_;
-    if(form_ == Implicit_function_form::Squared) {
+    if(form_ == Implicit_function_form::SQUARED) {
       f = R_ * R_ - d.squaredNorm();
       gradient = FT(-2) * d;
       hessian = FT(-2) * Matrix::Identity();
@@ -228,18 +233,15 @@ public:
   The torus of radii `R > r > 0` in form `form`; a negative `margin` (the default) means `r / 2`.
   \throws Invalid_input naming `R` or `r` unless `0 < r < R` (finite), or a non-finite margin.
   */
-  Implicit_torus(const FT& R, const FT& r, Implicit_function_form form = Implicit_function_form::Squared,
+  Implicit_torus(const FT& R, const FT& r, Implicit_function_form form = Implicit_function_form::SQUARED,
                  const FT& margin = FT(-1))
     : R_(R), r_(r), form_(form)
   {
     internal::check_positive_parameter("Implicit_torus", "major radius R", R);
     internal::check_positive_parameter("Implicit_torus", "minor radius r", r);
     if(!(r < R)) {
-      std::ostringstream s;
-      s.precision(17);
-      s << "Implicit_torus: minor radius r = " << CGAL::to_double(r) << " must be below the major radius R = "
-        << CGAL::to_double(R) << " (a ring torus)";
-      throw Invalid_input(s.str());
+      throw Invalid_input(internal::precise_error_message("Implicit_torus: minor radius r = ", CGAL::to_double(r),
+          " must be below the major radius R = ", CGAL::to_double(R), " (a ring torus)"));
     }
     internal::check_finite_parameter("Implicit_torus", "margin", margin);
     m_ = margin < FT(0) ? r / FT(2) : margin;
@@ -255,7 +257,7 @@ public:
     using std::sqrt;
     const FT rho = sqrt(x[0] * x[0] + x[1] * x[1]);
     const FT d2 = (rho - R_) * (rho - R_) + x[2] * x[2];
-    return form_ == Implicit_function_form::Squared ? r_ * r_ - d2 : r_ - sqrt(d2);
+    return form_ == Implicit_function_form::SQUARED ? r_ * r_ - d2 : r_ - sqrt(d2);
   }
 
   /// The value, gradient and Hessian of `F` at `x`.
@@ -281,7 +283,7 @@ public:
         hg(i, j) = FT(2) * (e[i] * e[j] + qr * ((i == j ? FT(1) : FT(0)) - e[i] * e[j]));
     hg(2, 2) = FT(2);
     const FT d2 = q * q + x[2] * x[2];
-    if(form_ == Implicit_function_form::Squared) {
+    if(form_ == Implicit_function_form::SQUARED) {
       f = r_ * r_ - d2;
       gradient = -gg;
       hessian = -hg;

@@ -9,6 +9,7 @@
 #include <CGAL/number_utils.h>
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 #include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
 
 #include <Eigen/Core>
@@ -106,10 +107,8 @@ public:
         for(std::size_t i = 0; i < dims[0]; ++i) {
           const double v = CGAL::to_double(f(img.voxel_to_world(i, j, k)));
           if(!std::isfinite(v)) {
-            std::ostringstream os;
-            os << "Volume_image::sample: the function is not finite (" << v << ") at voxel (" << i << ", "
-               << j << ", " << k << ")";
-            throw Invalid_input(os.str());
+            throw Invalid_input(internal::error_message("Volume_image::sample: the function is not finite (", v,
+                ") at voxel (", i, ", ", j, ", ", k, ")"));
           }
           img(i, j, k) = static_cast<Value>(v);
         }
@@ -212,28 +211,26 @@ public:
 private:
   void validate_geometry() const
   {
-    std::ostringstream os;
     const std::string who = source_.empty() ? std::string("Volume_image") : "Volume_image '" + source_ + "'";
     for(int a = 0; a < 3; ++a)
       if(dims_[a] == 0) {
-        os << who << ": dimension " << a << " is zero (dims " << dims_[0] << " x " << dims_[1] << " x " << dims_[2]
-           << ")";
-        throw Invalid_input(os.str());
+        throw Invalid_input(internal::error_message(who, ": dimension ", a, " is zero (dims ", dims_[0], " x ",
+                                dims_[1], " x ", dims_[2], ")"));
       }
     if(dims_[1] > std::numeric_limits<std::size_t>::max() / dims_[0] ||
        dims_[2] > std::numeric_limits<std::size_t>::max() / (dims_[0] * dims_[1])) {
-      os << who << ": too many voxels (" << dims_[0] << " x " << dims_[1] << " x " << dims_[2] << ")";
-      throw Invalid_input(os.str());
+      throw Invalid_input(internal::error_message(who, ": too many voxels (", dims_[0], " x ", dims_[1], " x ",
+                              dims_[2], ")"));
     }
     for(int a = 0; a < 3; ++a) {
       const double h = CGAL::to_double(spacing_[a]);
       if(!(std::isfinite(h) && h > 0)) {
-        os << who << ": voxel spacing " << a << " must be positive and finite, got " << h;
-        throw Invalid_input(os.str());
+        throw Invalid_input(internal::error_message(who, ": voxel spacing ", a, " must be positive and finite, got ",
+                                h));
       }
       if(!std::isfinite(CGAL::to_double(origin_[a]))) {
-        os << who << ": origin coordinate " << a << " is not finite (" << CGAL::to_double(origin_[a]) << ")";
-        throw Invalid_input(os.str());
+        throw Invalid_input(internal::error_message(who, ": origin coordinate ", a, " is not finite (",
+                                CGAL::to_double(origin_[a]), ")"));
       }
     }
     Eigen::Matrix3d d;
@@ -241,8 +238,8 @@ private:
       for(int c = 0; c < 3; ++c) d(r, c) = CGAL::to_double(direction_(r, c));
     const double det = d.determinant();
     if(!std::isfinite(det) || std::abs(det) < 1e-12) {
-      os << who << ": the direction matrix is singular or not finite (determinant " << det << ")";
-      throw Invalid_input(os.str());
+      throw Invalid_input(internal::error_message(who,
+                              ": the direction matrix is singular or not finite (determinant ", det, ")"));
     }
   }
 

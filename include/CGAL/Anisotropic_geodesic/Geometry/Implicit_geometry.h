@@ -7,6 +7,7 @@
 #define CGAL_ANISOTROPIC_GEODESIC_GEOMETRY_IMPLICIT_GEOMETRY_H
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
 #include <CGAL/number_utils.h>
 
@@ -71,10 +72,7 @@ namespace internal {
 template <class Vector>
 std::string point_to_string_3(const Vector& x)
 {
-  std::ostringstream s;
-  s.precision(17);
-  s << "(" << CGAL::to_double(x[0]) << ", " << CGAL::to_double(x[1]) << ", " << CGAL::to_double(x[2]) << ")";
-  return s.str();
+  return point_to_string(x);
 }
 
 // A unit vector orthogonal to the unit vector n: n crossed with the axis least aligned with n.

@@ -7,6 +7,7 @@
 #define CGAL_ANISOTROPIC_GEODESIC_GEOMETRY_MESH_PRINCIPAL_CURVATURES_H
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
@@ -112,10 +113,8 @@ compute_mesh_principal_curvatures(const Domain& d, int rings = 2, typename Domai
       const bool enough = hood.size() >= 6 && (radius > FT(0) ? !grew : ring >= rings);
       if(enough) break;
       if(!grew) {
-        std::ostringstream s;
-        s << "compute_mesh_principal_curvatures: " << d.describe(n)
-          << " lies in a connected component of fewer than 6 vertices: a jet fit needs 6";
-        throw Invalid_input(s.str());
+        throw Invalid_input(internal::error_message("compute_mesh_principal_curvatures: ", d.describe(n),
+            " lies in a connected component of fewer than 6 vertices: a jet fit needs 6"));
       }
     }
     pts.clear();

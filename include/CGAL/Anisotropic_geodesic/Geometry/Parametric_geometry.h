@@ -8,6 +8,7 @@
 
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surface_jet.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
 #include <CGAL/number_utils.h>
 
@@ -109,12 +110,9 @@ parametric_geometry(const Parametric_surface_jet<Traits>& jet, const typename Tr
   const FT nc = CGAL::sqrt(det);
   const double ncd = CGAL::to_double(nc), scale = CGAL::to_double(E + Gv);
   if(!std::isfinite(ncd) || !std::isfinite(scale) || !(ncd > 1e-12 * scale)) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "the first fundamental form G is singular at " << internal::uv_to_string(u, v)
-      << ": |S_u x S_v| = " << ncd << ", |S_u|^2 + |S_v|^2 = " << scale
-      << " (a pole or a degenerate parameterisation)";
-    throw Invalid_input(s.str());
+    throw Invalid_input(internal::precise_error_message("the first fundamental form G is singular at ",
+        internal::uv_to_string(u, v), ": |S_u x S_v| = ", ncd, ", |S_u|^2 + |S_v|^2 = ", scale,
+        " (a pole or a degenerate parameterisation)"));
   }
   g.normal = cross / nc;
   g.J.col(0) = jet.S_u;

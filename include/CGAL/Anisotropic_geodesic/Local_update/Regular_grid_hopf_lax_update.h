@@ -15,6 +15,7 @@
 #include <CGAL/Anisotropic_geodesic/Local_update/internal/grid_hopf_lax_kernel.h>
 #include <CGAL/Anisotropic_geodesic/Local_update/internal/grid_node_records.h>
 #include <CGAL/Anisotropic_geodesic/Local_update/internal/grid_stencil_tables.h>
+#include <CGAL/Anisotropic_geodesic/internal/optional_members.h>
 #include <CGAL/Anisotropic_geodesic/internal/symmetric_tensor.h>
 
 #include <CGAL/number_utils.h>
@@ -28,13 +29,6 @@
 
 namespace CGAL {
 namespace Anisotropic_geodesic {
-
-namespace internal {
-template <class F, class = void>
-struct Is_constant_tensor_field : std::false_type {};
-template <class F>
-struct Is_constant_tensor_field<F, std::enable_if_t<F::is_constant>> : std::true_type {};
-} // namespace internal
 
 /*!
 \ingroup PkgAnisotropicGeodesicLocalUpdate
@@ -84,12 +78,9 @@ public:
 
   /*!
   The default stencil: `wide_stencil_2()` (16 neighbours) in 2D, `box_stencil<3>()` (26
-  neighbours) in 3D. Measured on a constant tensor of speed ratio 10 rotated by 30 degrees
-  (`benchmark/Anisotropic_geodesic/bench_fim.cpp`, 1001 x 1001 nodes), the 16-neighbour fan is
-  about four times more accurate than the 8-neighbour one (max error 0.014 against 0.058) for 1.4
-  to 1.6 times its time, and the paper's 4-neighbour stencil is eleven times less accurate. In 3D
-  the 26-neighbour box is three times more accurate than the 6-neighbour axis stencil (mean error
-  0.017 against 0.056 on 201^3 nodes) for 1.4 times its time. The user manual has the table.
+  neighbours) in 3D, more accurate than the paper's axis stencils when a fast direction of the
+  metric is not aligned with a grid axis (the user manual's section Stencils compares their
+  accuracy and time).
   */
   static Stencil default_stencil()
   {
@@ -119,7 +110,7 @@ public:
       return;
     }
     const Tables& t = kernel_.tables();
-    if(internal::Is_constant_tensor_field<TensorField>::value) {
+    if(internal::is_constant_tensor_field<TensorField>) {
       double lmax = 0, lmin = 0;
       const Packed n = internal::pack<FT, D>(internal::checked_spd_inverse<FT, D>(
           m(Node_index(0), g.origin()), [] { return std::string("every node (constant field)"); }, &lmax, &lmin));

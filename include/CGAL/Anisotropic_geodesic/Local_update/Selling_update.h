@@ -12,6 +12,7 @@
 #include <CGAL/Anisotropic_geodesic/Local_update/internal/eulerian_quadratic.h>
 #include <CGAL/Anisotropic_geodesic/Local_update/internal/selling_decomposition.h>
 #include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
+#include <CGAL/Anisotropic_geodesic/internal/optional_members.h>
 #include <CGAL/Anisotropic_geodesic/internal/parallel_for.h>
 #include <CGAL/Anisotropic_geodesic/internal/symmetric_tensor.h>
 
@@ -31,15 +32,6 @@
 
 namespace CGAL {
 namespace Anisotropic_geodesic {
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-template <class F, class = void>
-struct Selling_constant_field : std::false_type {};
-template <class F>
-struct Selling_constant_field<F, std::enable_if_t<F::is_constant>> : std::true_type {};
-} // namespace internal
-/// \endcond
 
 /*!
 \ingroup PkgAnisotropicGeodesicSolver
@@ -130,8 +122,8 @@ public:
   {
     if(!s.adaptive)
       throw Invalid_input("Selling_update: the stencil '" + s.name + "' is not the Selling stencil (selling_stencil())");
-    uniform_ = internal::Selling_constant_field<TensorField>::value && !g.has_poles();
-    if(internal::Selling_constant_field<TensorField>::value) {
+    uniform_ = internal::is_constant_tensor_field<TensorField> && !g.has_poles();
+    if(internal::is_constant_tensor_field<TensorField>) {
       Node_data nd;
       prepare(nd, m(Node_index(0), g.origin()), [] { return std::string("every node (constant field)"); });
       if(uniform_) {
@@ -412,7 +404,9 @@ private:
     internal::resize_large(record_of_, g.number_of_slots());
     internal::resize_large(data_, nrec);
     internal::resize_large(ids_, nrec * max_vertices);
-    std::vector<double> block_step(nblocks, 0.0);
+    // (Filled with assign(): the sized constructor here draws a false -Wfree-nonheap-object from GCC 12.)
+    std::vector<double> block_step;
+    block_step.assign(nblocks, 0.0);
     // The exception of the smallest block that throws, whatever the threads.
     internal::parallel_for<ConcurrencyTag>(nblocks, [&](std::size_t b) {
       std::uint32_t r = first_record[b];

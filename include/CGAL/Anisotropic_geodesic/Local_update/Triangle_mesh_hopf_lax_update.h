@@ -10,6 +10,8 @@
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Local_update/Hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Local_update/internal/hopf_lax_simplex.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
+#include <CGAL/Anisotropic_geodesic/internal/optional_members.h>
 #include <CGAL/Anisotropic_geodesic/internal/symmetric_tensor.h>
 
 #include <CGAL/number_utils.h>
@@ -23,16 +25,6 @@
 
 namespace CGAL {
 namespace Anisotropic_geodesic {
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-// Whether a tensor field declares `is_constant = true` (the member is optional).
-template <class F, class = void>
-struct Is_constant_tensor_field_mesh : std::false_type {};
-template <class F>
-struct Is_constant_tensor_field_mesh<F, std::enable_if_t<F::is_constant>> : std::true_type {};
-} // namespace internal
-/// \endcond
 
 /*!
 \ingroup PkgAnisotropicGeodesicDiscretizations
@@ -110,11 +102,9 @@ public:
     const std::size_t nn = d.number_of_nodes();
     for(Node_index n = 0; n < Node_index(nn); ++n)
       if(d.ring_size(n) > std::size_t(max_vertices)) {
-        std::ostringstream s;
-        s << "Hopf_lax_update: " << d.describe(n) << " has " << d.ring_size(n)
-          << " neighbours; the mesh update supports at most " << max_vertices
-          << " (remesh, e.g. with Polygon_mesh_processing::isotropic_remeshing)";
-        throw Invalid_input(s.str());
+        throw Invalid_input(internal::error_message("Hopf_lax_update: ", d.describe(n), " has ", d.ring_size(n),
+                                " neighbours; the mesh update supports at most ", max_vertices,
+                                " (remesh, e.g. with Polygon_mesh_processing::isotropic_remeshing)"));
       }
     n_.resize(nn);
     head_.assign(nn + 1, Node_head());
@@ -127,7 +117,7 @@ public:
       throw Invalid_input("Hopf_lax_update: the mesh is too large for 32-bit offsets of the update's data");
     data_.reserve(ne + 4 * nt);
     tri_ij_.reserve(nt);
-    constexpr bool constant = internal::Is_constant_tensor_field_mesh<TensorField>::value;
+    constexpr bool constant = internal::is_constant_tensor_field<TensorField>;
     internal::Packed_symmetric<FT, 3> n_const{};
     if(constant) {
       const Eigen::Matrix<FT, 3, 3> M = m(Node_index(0), d.coordinates(0));

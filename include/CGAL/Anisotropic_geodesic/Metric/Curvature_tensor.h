@@ -8,6 +8,7 @@
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Geometry/Parametric_geometry.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
 #include <CGAL/number_utils.h>
 
@@ -27,16 +28,12 @@ void check_curvature_metric_parameters(const FT& delta, const FT& exponent)
   const double d = CGAL::to_double(delta), p = CGAL::to_double(exponent);
   // `!(d > 0)` rejects NaN too.
   if(!std::isfinite(d) || !(d > 0)) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "curvature metric: delta = " << d << " must be finite and positive (it bounds the speed 1/(delta + |k|))";
-    throw Invalid_input(s.str());
+    throw Invalid_input(internal::precise_error_message("curvature metric: delta = ", d,
+        " must be finite and positive (it bounds the speed 1/(delta + |k|))"));
   }
   if(!std::isfinite(p) || !(p > 0)) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "curvature metric: exponent p = " << p << " must be finite and positive";
-    throw Invalid_input(s.str());
+    throw Invalid_input(internal::precise_error_message("curvature metric: exponent p = ", p,
+        " must be finite and positive"));
   }
 }
 

@@ -9,6 +9,7 @@
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Geometry/Parametric_geometry.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 #include <CGAL/Anisotropic_geodesic/internal/symmetric_tensor.h>
 
 #include <CGAL/assertions.h>
@@ -37,10 +38,15 @@ enum class Difference_curvature_mode
   /// `l` divided by the distance `|S(nb) - S(x)|` to the neighbour: with the paper's exponent
   /// `p = 1` it is dimensionless and tends to the derivative of the curvature tensor along the
   /// parameter line as the grid is refined. The default.
-  normalised,
+  NORMALISED,
   /// The raw Frobenius norm of the difference, as the paper writes it: it shrinks with the grid
   /// step, so that the metric drifts to `I / delta_DC` under refinement.
-  paper_literal
+  PAPER_LITERAL,
+  /// \cond SKIP_IN_MANUAL
+  // The spellings before the package took CGAL's upper-case enumerators.
+  normalised [[deprecated("use Difference_curvature_mode::NORMALISED")]] = NORMALISED,
+  paper_literal [[deprecated("use Difference_curvature_mode::PAPER_LITERAL")]] = PAPER_LITERAL
+  /// \endcond
 };
 
 /*!
@@ -52,10 +58,15 @@ tangent plane at the node before comparing them.
 enum class Difference_curvature_transport
 {
   /// `R M3(nb) R^T`, `R` the minimal rotation taking `n(nb)` to `n(x)`. The default.
-  minimal_rotation,
+  MINIMAL_ROTATION,
   /// `M3(nb)` as it is (`R = I`): the naive comparison, which gives `l != 0` on a perfect
   /// cylinder (the tangent frames of neighbours differ by a rotation). For comparison only.
-  none
+  NONE,
+  /// \cond SKIP_IN_MANUAL
+  // The spellings before the package took CGAL's upper-case enumerators.
+  minimal_rotation [[deprecated("use Difference_curvature_transport::MINIMAL_ROTATION")]] = MINIMAL_ROTATION,
+  none [[deprecated("use Difference_curvature_transport::NONE")]] = NONE
+  /// \endcond
 };
 
 namespace internal {
@@ -66,11 +77,8 @@ void check_difference_curvature_delta(const FT& delta_dc)
   const double d = CGAL::to_double(delta_dc);
   // `!(d > 0)` rejects NaN too.
   if(!std::isfinite(d) || !(d > 0)) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "difference-curvature metric: delta_DC = " << d
-      << " must be finite and positive (it bounds the speed 1/(delta_DC + g))";
-    throw Invalid_input(s.str());
+    throw Invalid_input(internal::precise_error_message("difference-curvature metric: delta_DC = ", d,
+        " must be finite and positive (it bounds the speed 1/(delta_DC + g))"));
   }
 }
 
@@ -84,33 +92,29 @@ void check_grid_matches_surface(const Surface& s, const Grid& grid)
   for(int a = 0; a < 2; ++a) {
     const double per = CGAL::to_double(s.period(a));
     const double extent = CGAL::to_double(grid.spacing()[a]) * double(grid.sizes()[a] - 1);
-    std::ostringstream m;
-    m.precision(17);
-    m << "difference-curvature metric: grid axis " << a << " (" << names[a] << ") ";
+    auto fail = [&](const auto&... what) {
+      throw Invalid_input(
+          internal::precise_error_message("difference-curvature metric: grid axis ", a, " (", names[a], ") ", what...));
+    };
     if(grid.is_periodic(a)) {
       if(!s.is_periodic(a)) {
-        m << "is periodic but the surface is not periodic along " << names[a];
-        throw Invalid_input(m.str());
+        fail("is periodic but the surface is not periodic along ", names[a]);
       }
       const double gper = CGAL::to_double(grid.period(a));
       if(!(std::abs(gper - per) <= 1e-9 * per)) {
-        m << "has period " << gper << " but the surface's period along " << names[a] << " is " << per;
-        throw Invalid_input(m.str());
+        fail("has period ", gper, " but the surface's period along ", names[a], " is ", per);
       }
     } else if(s.is_periodic(a)) {
       if(!(extent < per * (1 - 1e-9))) {
-        m << "is not periodic but spans " << extent << ", at least the surface's period " << per
-          << " along " << names[a] << ": make the grid axis periodic (no duplicated seam node)";
-        throw Invalid_input(m.str());
+        fail("is not periodic but spans ", extent, ", at least the surface's period ", per, " along ", names[a],
+             ": make the grid axis periodic (no duplicated seam node)");
       }
     } else {
       const double lo = CGAL::to_double(grid.origin()[a]), hi = lo + extent;
       const double smin = CGAL::to_double(s.parameter_min(a)), smax = CGAL::to_double(s.parameter_max(a));
       const double tol = 1e-9 * (smax - smin);
       if(!(lo >= smin - tol) || !(hi <= smax + tol)) {
-        m << "spans [" << lo << ", " << hi << "], outside the surface's parameter interval [" << smin
-          << ", " << smax << "]";
-        throw Invalid_input(m.str());
+        fail("spans [", lo, ", ", hi, "], outside the surface's parameter interval [", smin, ", ", smax, "]");
       }
     }
   }
@@ -146,7 +150,7 @@ At each node `x` and for each parameter direction `i` (`u`, `v`) and sign `±`, 
 `nb` (wrapped on periodic axes) gives the transported difference of the curvature tensors
 \f[ l_i^\pm = \| M_3(x) - R\, M_3(nb)\, R^T \|_F , \f]
 `M3` the tangent-plane MC tensor of `curvature_tangent_tensor()` (offset `delta`, exponent `p`)
-and `R` the minimal rotation taking the normal `n(nb)` to `n(x)`. In `normalised` mode `l` is
+and `R` the minimal rotation taking the normal `n(nb)` to `n(x)`. In `NORMALISED` mode `l` is
 divided by `|S(nb) - S(x)|`. Where a neighbour is missing (the border of a non-periodic axis,
 or a node subset), the other side's value is reused; if both are missing, `l = 0`.
 The rows of `T` are `l_i^± t_i^±`, `t_i^± = ±S_i / |S_i|` at `x`, and `C = T^T T`
@@ -160,11 +164,11 @@ change, `MDC3` is `I / delta_DC`: fast and isotropic; across a change, slow in t
 the change. Along an eigenvector the cost per unit length is `sqrt(delta_DC + g_k)` (method
 notes, section 0).
 
-Units and invariance: `M3` has the units of `length^p`. In `normalised` mode with `p = 1`,
+Units and invariance: `M3` has the units of `length^p`. In `NORMALISED` mode with `p = 1`,
 `l`, `g`, `delta_DC` and `MDC3` are dimensionless; scaling the surface by `lambda` with `delta`
 scaled by `1 / lambda` leaves `l`, `g` and `MDC3` unchanged, so that `M_uv` is divided by
 `lambda^2` and every distance is multiplied by `lambda` (the uniform-scale invariance the paper
-claims). In `paper_literal` mode `l` has the units of `length^p` and shrinks with the grid step.
+claims). In `PAPER_LITERAL` mode `l` has the units of `length^p` and shrinks with the grid step.
 
 Everything is computed once in the constructor, so that `operator()` is a look-up: linear time
 and memory in the number of node slots (9 numbers per slot are kept).
@@ -213,10 +217,10 @@ public:
   \param grid a grid over the parameters of `s`; a periodic grid axis must be a periodic axis of
   `s` with the same period
   \param delta the offset of the curvature tensor MC, absolute (units 1/length)
-  \param delta_dc the offset `delta_DC > 0` of MDC (dimensionless in `normalised` mode with `p = 1`)
+  \param delta_dc the offset `delta_DC > 0` of MDC (dimensionless in `NORMALISED` mode with `p = 1`)
   \param mode how the differences are scaled
   \param exponent the exponent `p > 0` of MC
-  \param transport `minimal_rotation`, or `none` for the naive comparison (for tests)
+  \param transport `MINIMAL_ROTATION`, or `NONE` for the naive comparison (for tests)
 
   \throws Invalid_input naming `delta`, `p` or `delta_DC` if it is not finite and positive (NaN
   included); naming the axis if the grid does not match the surface's periodicity (a periodic
@@ -226,10 +230,10 @@ public:
   (normalised mode) coincide.
   */
   Difference_curvature_tensor_metric(const Surface& s, const Grid& grid, const FT& delta, const FT& delta_dc,
-                                     Difference_curvature_mode mode = Difference_curvature_mode::normalised,
+                                     Difference_curvature_mode mode = Difference_curvature_mode::NORMALISED,
                                      const FT& exponent = FT(1),
                                      Difference_curvature_transport transport =
-                                       Difference_curvature_transport::minimal_rotation)
+                                       Difference_curvature_transport::MINIMAL_ROTATION)
     : s_(s), grid_(&grid), delta_(delta), delta_dc_(delta_dc), p_(exponent), mode_(mode), transport_(transport)
   {
     internal::check_curvature_metric_parameters(delta, exponent);
@@ -386,7 +390,7 @@ private:
                 const std::vector<internal::Packed_symmetric<FT, 3>>& mc) const
   {
     Matrix3 other = internal::unpack<FT, 3>(mc[nb]);
-    if(transport_ == Difference_curvature_transport::minimal_rotation) {
+    if(transport_ == Difference_curvature_transport::MINIMAL_ROTATION) {
       Matrix3 R;
       if(!internal::minimal_rotation<FT>(normal[nb], normal[n], R))
         throw Invalid_input("difference-curvature metric: the normals at " + grid_->describe(n) + " and at its neighbour " +
@@ -394,7 +398,7 @@ private:
       other = R * other * R.transpose();
     }
     FT l = (M3 - other).norm(); // Frobenius norm (eq. 5)
-    if(mode_ == Difference_curvature_mode::normalised) {
+    if(mode_ == Difference_curvature_mode::NORMALISED) {
       const FT dist = (point[nb] - point[n]).norm();
       if(!(dist > FT(0)))
         throw Invalid_input("difference-curvature metric: " + grid_->describe(n) + " and its neighbour " +

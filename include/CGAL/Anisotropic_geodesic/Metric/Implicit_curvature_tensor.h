@@ -8,6 +8,7 @@
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Geometry/Implicit_geometry.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
 #include <CGAL/number_utils.h>
 
@@ -27,10 +28,15 @@ namespace Anisotropic_geodesic {
 enum class Delta_scale
 {
   /// `delta` is used as given.
-  Absolute,
+  ABSOLUTE,
   /// `delta` is dimensionless; the offset used is `delta / L`, `L` the diagonal of the
   /// oracle's bounding box, so that scaling the shape scales the metric consistently.
-  Relative_to_diagonal
+  RELATIVE_TO_DIAGONAL,
+  /// \cond SKIP_IN_MANUAL
+  // The spellings before the package took CGAL's upper-case enumerators.
+  Absolute [[deprecated("use Delta_scale::ABSOLUTE")]] = ABSOLUTE,
+  Relative_to_diagonal [[deprecated("use Delta_scale::RELATIVE_TO_DIAGONAL")]] = RELATIVE_TO_DIAGONAL
+  /// \endcond
 };
 
 /*!
@@ -85,25 +91,20 @@ public:
   \throws Invalid_input naming `delta` or `p` unless both are finite and positive.
   */
   Implicit_curvature_tensor_metric(const Oracle& oracle, const FT& delta, const FT& exponent = FT(1),
-                                   Delta_scale scale = Delta_scale::Absolute)
+                                   Delta_scale scale = Delta_scale::ABSOLUTE)
     : o_(oracle), p_(exponent)
   {
     const double d = CGAL::to_double(delta), p = CGAL::to_double(exponent);
     if(!std::isfinite(d) || !(d > 0)) {
-      std::ostringstream s;
-      s.precision(17);
-      s << "Implicit_curvature_tensor_metric: delta = " << d
-        << " must be finite and positive (it bounds the speed 1/(delta + |k|))";
-      throw Invalid_input(s.str());
+      throw Invalid_input(internal::precise_error_message("Implicit_curvature_tensor_metric: delta = ", d,
+          " must be finite and positive (it bounds the speed 1/(delta + |k|))"));
     }
     if(!std::isfinite(p) || !(p > 0)) {
-      std::ostringstream s;
-      s.precision(17);
-      s << "Implicit_curvature_tensor_metric: exponent p = " << p << " must be finite and positive";
-      throw Invalid_input(s.str());
+      throw Invalid_input(internal::precise_error_message("Implicit_curvature_tensor_metric: exponent p = ", p,
+          " must be finite and positive"));
     }
     delta_ = delta;
-    if(scale == Delta_scale::Relative_to_diagonal) {
+    if(scale == Delta_scale::RELATIVE_TO_DIAGONAL) {
       const auto box = oracle.bounding_box();
       using std::sqrt;
       delta_ = delta / sqrt((box.second - box.first).squaredNorm());
@@ -195,10 +196,8 @@ private:
   {
     const double d = CGAL::to_double(v);
     if(!std::isfinite(d) || !(d > 0)) {
-      std::ostringstream s;
-      s.precision(17);
-      s << "Implicit_curvature_tensor_metric: " << name << " = " << d << " must be finite and positive";
-      throw Invalid_input(s.str());
+      throw Invalid_input(internal::precise_error_message("Implicit_curvature_tensor_metric: ", name, " = ", d,
+          " must be finite and positive"));
     }
   }
 

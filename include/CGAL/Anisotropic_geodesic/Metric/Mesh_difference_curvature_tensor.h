@@ -10,6 +10,7 @@
 #include <CGAL/Anisotropic_geodesic/Metric/Curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Difference_curvature_tensor.h>
 #include <CGAL/Anisotropic_geodesic/Metric/Mesh_curvature_tensor.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
@@ -43,16 +44,16 @@ with `R` the minimal rotation taking the normal at `y` to the normal at `x`. The
 `C = 2 [<A_i, A_j>_F]`: on a grid whose neighbours lie along the axes this is the grid metric's
 `T^T T` (two rows per axis, each the norm of the derivative), and unlike a sum over the ring's
 edges it does not attribute a change along one direction to the oblique edges' other direction
-(which would make a cylinder-like junction slow along its rings too). In `paper_literal` mode
+(which would make a cylinder-like junction slow along its rings too). In `PAPER_LITERAL` mode
 `C` is multiplied by the squared mean edge length (raw differences over one edge). Then
 `MDC3 = (delta_DC I + C)^-1` on the tangent plane, and along the normal the larger tangent
 eigenvalue (the normal is not travelled; the value only keeps the tensor SPD and well scaled).
 Where the curvature tensor does not change, `MDC3 = I / delta_DC`; across a change, slow.
 
 For signatures, `differences(n)` gives four numbers like the grid's `(l_u^+, l_u^-, l_v^+, l_v^-)`:
-the differences `|Delta_y|` (divided by `|y - x|` in `normalised` mode) towards the ring
+the differences `|Delta_y|` (divided by `|y - x|` in `NORMALISED` mode) towards the ring
 neighbours closest in direction to `+d1, -d1, +d2, -d2`, each pair sorted (larger first), since the sign of a principal direction is arbitrary from vertex to
-vertex. The signature of a cluster is then invariant to rigid motions and, in `normalised` mode
+vertex. The signature of a cluster is then invariant to rigid motions and, in `NORMALISED` mode
 with `p = 1` and `delta` scaled by `1 / lambda`, to uniform scaling by `lambda`.
 
 Everything is computed in the constructor: linear time in the number of ring entries.
@@ -91,7 +92,7 @@ public:
   normals.
   */
   Mesh_difference_curvature_tensor_metric(const Domain& d, const FT& delta, const FT& delta_dc,
-                                          Difference_curvature_mode mode = Difference_curvature_mode::normalised,
+                                          Difference_curvature_mode mode = Difference_curvature_mode::NORMALISED,
                                           const FT& exponent = FT(1), int rings = 2, const FT& radius = FT(0))
   {
     internal::check_curvature_metric_parameters(delta, exponent);
@@ -105,7 +106,7 @@ public:
   */
   Mesh_difference_curvature_tensor_metric(const Domain& d, const std::vector<Mesh_principal_curvatures<FT>>& c,
                                           const FT& delta, const FT& delta_dc,
-                                          Difference_curvature_mode mode = Difference_curvature_mode::normalised,
+                                          Difference_curvature_mode mode = Difference_curvature_mode::NORMALISED,
                                           const FT& exponent = FT(1))
   {
     internal::check_curvature_metric_parameters(delta, exponent);
@@ -179,10 +180,9 @@ private:
         const std::size_t m = std::size_t(ring[i]);
         Matrix r;
         if(!internal::minimal_rotation(c[m].normal, nx, r)) {
-          std::ostringstream s;
-          s << "Mesh_difference_curvature_tensor_metric: the normals at " << d.describe(Node_index(n)) << " and at "
-            << d.describe(Node_index(m)) << " are opposite: no transport between them (fold in the mesh?)";
-          throw Invalid_input(s.str());
+          throw Invalid_input(internal::error_message("Mesh_difference_curvature_tensor_metric: the normals at ",
+              d.describe(Node_index(n)), " and at ", d.describe(Node_index(m)),
+              " are opposite: no transport between them (fold in the mesh?)"));
         }
         const Vec3 e = d.coordinates(Node_index(m)) - x;
         const Matrix delta_y = r * t[m] * r.transpose() - t[n];
@@ -195,7 +195,7 @@ private:
         r1 += a1 * delta_y;
         r2 += a2 * delta_y;
         FT lm = delta_y.norm();
-        if(mode == Difference_curvature_mode::normalised) lm /= len;
+        if(mode == Difference_curvature_mode::NORMALISED) lm /= len;
         const FT tl = std::sqrt(CGAL::to_double(a1 * a1 + a2 * a2));
         if(!(tl > FT(0))) continue;  // a neighbour straight along the normal has no tangent direction
         const std::array<FT, 4> align{{a1 / tl, -a1 / tl, a2 / tl, -a2 / tl}};
@@ -217,7 +217,7 @@ private:
         c2(0, 1) = c2(1, 0) = FT(2) * A1.cwiseProduct(A2).sum();
         c2(1, 1) = FT(2) * A2.cwiseProduct(A2).sum();
         // Raw differences of the paper: the change over one edge, not per unit length.
-        if(mode == Difference_curvature_mode::paper_literal) c2 *= mean_length * mean_length;
+        if(mode == Difference_curvature_mode::PAPER_LITERAL) c2 *= mean_length * mean_length;
       }
       Eigen::Matrix<FT, 3, 2> f;
       f.col(0) = d1;

@@ -8,10 +8,12 @@
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
+#include <CGAL/Anisotropic_geodesic/Named_parameters.h>
 #include <CGAL/Anisotropic_geodesic/Path/Path_result.h>
 #include <CGAL/Anisotropic_geodesic/Path/internal/grid_path_tracer.h>
 #include <CGAL/Anisotropic_geodesic/Path/internal/path_point_to_string.h>
 #include <CGAL/Anisotropic_geodesic/Path/parametric_path_to_3d.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -40,11 +42,11 @@ about one per unit of `tau` on the exact solution. The integration uses the clas
 fourth-order Runge-Kutta method with `g` and `grad g` from `Distance_field::interpolate()`
 (multilinear) and `M` at any point from the nodal tensors of `metric` (their inverses `M^-1`
 combined with the same interpolation weights, then inverted: a convex combination of SPD
-tensors, hence SPD, so any `TensorField` model works). A step moves at most `accuracy` cells
+tensors, hence SPD, so any `TensorField` model works). A step moves at most `path_step` cells
 along every axis, each of its Runge-Kutta stages at most four times that, and never more, in `tau`,
 than the distance left; a step that leaves the field, or does not decrease `g`, is halved.
 Non-periodic axes clamp the path to the domain box (a path that meets the border slides along
-it). Within `threshold_distance` cells of a source the path ends with a straight segment to it;
+it). Within `finish_radius` cells of a source the path ends with a straight segment to it;
 the source chosen is the nearest one, in the metric at the current point, among those within
 that radius.
 
@@ -105,12 +107,12 @@ their labels if `source_index` should match the labels
     \cgalParamType{`std::size_t`}
     \cgalParamDefault{`1000 + 10 * (sum of the grid sizes)`}
   \cgalParamNEnd
-  \cgalParamNBegin{accuracy}
+  \cgalParamNBegin{path_step}
     \cgalParamDescription{the largest step, in cells along any axis}
     \cgalParamType{`FT`}
     \cgalParamDefault{0.5}
   \cgalParamNEnd
-  \cgalParamNBegin{threshold_distance}
+  \cgalParamNBegin{finish_radius}
     \cgalParamDescription{the radius, in cells along every axis, within which the path finishes with a
     straight segment to a source}
     \cgalParamType{`FT`}
@@ -124,42 +126,42 @@ written and `status` and `reason` say why.
 domain, the field is not reached at the target, or an option is not finite and positive; the
 message names the point or the value.
 
-Complexity: linear in the number of steps, about `2 * (path length in cells) / accuracy`.
+Complexity: linear in the number of steps, about `2 * (path length in cells) / path_step`.
 */
 template <class Discretization, class TensorField, class PointRange, class OutputIterator,
-          class NamedParameters = parameters::Default_named_parameters>
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
 Path_result<typename Discretization::FT>
 trace_anisotropic_geodesic_path(const Distance_field<Discretization>& field, const TensorField& metric,
                                 const PointRange& sources,
                                 const typename Discretization::Coordinates& target, OutputIterator out,
-                                const NamedParameters& np = parameters::default_values())
+                                const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
   typedef typename Discretization::FT FT;
   typedef typename Discretization::Coordinates Coordinates;
   constexpr int D = Coordinates::RowsAtCompileTime;
   const Discretization& d = field.discretization();
 
+  // The named parameters onto the tracer's options (the defaults are those of the struct).
+  internal::reject_renamed_parameters<NamedParameters>();
   internal::Grid_path_options<FT> o;
-  o.direction = choose_parameter(get_parameter(np, internal_np::algorithm), Path_direction::CHARACTERISTIC);
+  o.direction = choose_parameter(get_parameter(np, CGAL::internal_np::algorithm), o.direction);
   const auto projection =
-    choose_parameter(get_parameter(np, internal_np::projection_functor), internal::Identity_path_projection());
+    choose_parameter(get_parameter(np, CGAL::internal_np::projection_functor), internal::Identity_path_projection());
   std::size_t default_steps = 1000;
   for(int a = 0; a < D; ++a) default_steps += 10 * std::size_t(d.sizes()[a]);
-  o.max_steps = choose_parameter(get_parameter(np, internal_np::number_of_iterations), default_steps);
-  o.step_cells = choose_parameter(get_parameter(np, internal_np::accuracy), FT(0.5));
-  o.finish_cells = choose_parameter(get_parameter(np, internal_np::threshold_distance), FT(2));
+  o.max_steps = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), default_steps);
+  o.step_cells = choose_parameter(get_parameter(np, internal::np_tags::path_step), o.step_cells);
+  o.finish_cells = choose_parameter(get_parameter(np, internal::np_tags::finish_radius), o.finish_cells);
   auto check_option = [](const char* name, const FT& v) {
     if(!(std::isfinite(CGAL::to_double(v)) && v > FT(0))) {
-      std::ostringstream s;
-      s << "trace_anisotropic_geodesic_path: " << name << " is " << CGAL::to_double(v)
-        << "; it must be finite and positive";
-      throw Invalid_input(s.str());
+      throw Invalid_input(internal::error_message("trace_anisotropic_geodesic_path: ", name, " is ",
+                              CGAL::to_double(v), "; it must be finite and positive"));
     }
   };
-  check_option("accuracy (the step, in cells)", o.step_cells);
-  check_option("threshold_distance (the finish radius, in cells)", o.finish_cells);
+  check_option("path_step (the step, in cells)", o.step_cells);
+  check_option("finish_radius (in cells)", o.finish_cells);
 
   auto check_point = [&](const Coordinates& p, const std::string& what) {
     for(int a = 0; a < D; ++a)

@@ -9,6 +9,7 @@
 #include <CGAL/Anisotropic_geodesic/Discretization/Triangle_mesh_domain.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
+#include <CGAL/Anisotropic_geodesic/Named_parameters.h>
 #include <CGAL/Anisotropic_geodesic/Path/Path_result.h>
 #include <CGAL/Anisotropic_geodesic/Path/internal/mesh_path_face_walk.h>
 
@@ -30,7 +31,7 @@ on each face `grad g` is the (constant) gradient of the linear interpolant of th
 distances and `M` the barycentric interpolation of the vertex tensors `metric(n, x_n)` (a convex
 combination of SPD tensors); the velocity is projected onto the face's plane. The state is a
 `CGAL::Polygon_mesh_processing::Face_location`: inside a face the path takes straight steps of
-at most `accuracy` times the face's longest edge, each with the velocity of the midpoint rule
+at most `path_step` times the face's longest edge, each with the velocity of the midpoint rule
 (second order in the variation of `M`), up to the edge where it leaves the face, and continues
 in the face across that edge (`CGAL::Polygon_mesh_processing::locate_in_adjacent_face()`).
 - Where the velocities of the two faces of an edge point into each other (a valley of the
@@ -81,7 +82,7 @@ vertex `v` of a domain `d`, pass `d.coordinates(d.node(v))`)
     \cgalParamType{`std::size_t`}
     \cgalParamDefault{`1000 + 4 * num_faces(mesh)`}
   \cgalParamNEnd
-  \cgalParamNBegin{accuracy}
+  \cgalParamNBegin{path_step}
     \cgalParamDescription{the largest step inside a face, as a fraction of its longest edge}
     \cgalParamType{`FT`}
     \cgalParamDefault{0.5}
@@ -92,31 +93,33 @@ vertex `v` of a domain `d`, pass `d.coordinates(d.node(v))`)
 stopped are written, and `status` and `reason` say why.
 \throws Invalid_input if `sources` is empty, a source or the target is not finite or not on the
 mesh, the field is not reached at the target (for instance a target on a connected component
-without a source), or `accuracy` is not finite and positive; the message names the point or the
+without a source), or `path_step` is not finite and positive; the message names the point or the
 value.
 
 Complexity: linear in the number of faces crossed (times the number of steps per face), plus
 one `O(log n)` location per source and for the target.
 */
 template <class TriangleMesh, class Traits, class VertexPointMap, class TensorField, class PointRange,
-          class OutputIterator, class NamedParameters = parameters::Default_named_parameters>
+          class OutputIterator, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Path_result<typename Triangle_mesh_domain<TriangleMesh, Traits, VertexPointMap>::FT>
 trace_anisotropic_geodesic_path_on_mesh(
     const Distance_field<Triangle_mesh_domain<TriangleMesh, Traits, VertexPointMap>>& field,
     const TensorField& metric, const PointRange& sources,
     const typename Triangle_mesh_domain<TriangleMesh, Traits, VertexPointMap>::Coordinates& target,
-    OutputIterator out, const NamedParameters& np = parameters::default_values())
+    OutputIterator out, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
   typedef Triangle_mesh_domain<TriangleMesh, Traits, VertexPointMap> Domain;
   typedef typename Domain::FT FT;
 
+  // The named parameters onto the tracer's options (the defaults are those of the struct).
+  internal::reject_renamed_parameters<NamedParameters>();
   internal::Mesh_path_options<FT> o;
-  o.direction = choose_parameter(get_parameter(np, internal_np::algorithm), Path_direction::CHARACTERISTIC);
-  o.max_steps = choose_parameter(get_parameter(np, internal_np::number_of_iterations),
+  o.direction = choose_parameter(get_parameter(np, CGAL::internal_np::algorithm), o.direction);
+  o.max_steps = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations),
                                  std::size_t(1000) + 4 * std::size_t(num_faces(field.discretization().mesh())));
-  o.step_fraction = choose_parameter(get_parameter(np, internal_np::accuracy), FT(0.5));
+  o.step_fraction = choose_parameter(get_parameter(np, internal::np_tags::path_step), o.step_fraction);
 
   internal::Mesh_path_face_walk<Domain, TensorField> walk(field, metric, o);
   for(const auto& p : sources) walk.add_source(p);

@@ -7,6 +7,7 @@
 #define CGAL_ANISOTROPIC_GEODESIC_PREDICATES_SIDE_OF_IMPLICIT_SURFACE_3_H
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
 #include <CGAL/Algebraic_structure_traits.h>
 #include <CGAL/Exact_rational.h>
@@ -135,11 +136,8 @@ private:
     const std::pair<double, double> ix = CGAL::to_interval(x), iy = CGAL::to_interval(y), iz = CGAL::to_interval(z);
     if(!(std::isfinite(ix.first) && std::isfinite(ix.second) && std::isfinite(iy.first) && std::isfinite(iy.second) &&
          std::isfinite(iz.first) && std::isfinite(iz.second))) {
-      std::ostringstream s;
-      s.precision(17);
-      s << "Side_of_implicit_surface_3: the point (" << CGAL::to_double(x) << ", " << CGAL::to_double(y) << ", "
-        << CGAL::to_double(z) << ") has a non-finite coordinate";
-      throw Invalid_input(s.str());
+      throw Invalid_input(internal::precise_error_message("Side_of_implicit_surface_3: the point (",
+          CGAL::to_double(x), ", ", CGAL::to_double(y), ", ", CGAL::to_double(z), ") has a non-finite coordinate"));
     }
     ++calls_;
     {

@@ -8,8 +8,11 @@
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Field/Distance_field.h>
+#include <CGAL/Anisotropic_geodesic/Named_parameters.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fast_iterative_method.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fim_options.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
+#include <CGAL/Anisotropic_geodesic/internal/optional_members.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -45,12 +48,17 @@ enum class Shape_cluster_radius
   /// Each seed gets its own radius: `fraction` times the largest distance from that seed to the
   /// nodes of the region being segmented (the whole domain at level 0, the parent cluster below).
   /// One unbounded solve per seed. The default.
-  per_seed,
+  PER_SEED,
   /// One radius per region: `fraction` times the largest distance from the region's first seed
   /// (the node of smallest key) to the region's nodes, used for every seed of the region (the
   /// reading of the paper's Fig. 3, "the same for all of the clusters"). One unbounded solve per
   /// region, then one solve bounded by the radius per seed.
-  global
+  GLOBAL,
+  /// \cond SKIP_IN_MANUAL
+  // The spellings before the package took CGAL's upper-case enumerators.
+  per_seed [[deprecated("use Shape_cluster_radius::PER_SEED")]] = PER_SEED,
+  global [[deprecated("use Shape_cluster_radius::GLOBAL")]] = GLOBAL
+  /// \endcond
 };
 
 /*!
@@ -67,7 +75,7 @@ struct Shape_cluster_options
   /// The number of levels when `epsilons` is empty (at least 1).
   int number_of_levels = 1;
   /// The reading of the default radius.
-  Shape_cluster_radius radius = Shape_cluster_radius::per_seed;
+  Shape_cluster_radius radius = Shape_cluster_radius::PER_SEED;
   /// The fraction of the largest distance that makes the default radius, in `(0, 1]`: the paper's half.
   FT fraction = FT(0.5);
   /// If set, the nodes `n` (slot indices) for which `surface_nodes(n)` is `true` stand for the
@@ -241,11 +249,6 @@ private:
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
-template <class M, class N, class = void>
-struct Has_dc_eigenvalues : std::false_type {};
-template <class M, class N>
-struct Has_dc_eigenvalues<M, N, std::void_t<decltype(std::declval<const M&>().eigenvalues(std::declval<N>()))>>
-  : std::true_type {};
 
 // The default seed key: g1 g2 for a difference-curvature metric (which has `eigenvalues(n)`),
 // otherwise 0 (seeds in node order).
@@ -255,7 +258,7 @@ struct Default_seed_key
   const TensorField* m;
   friend FT get(const Default_seed_key& k, Node_index n)
   {
-    if constexpr(Has_dc_eigenvalues<TensorField, Node_index>::value) {
+    if constexpr(has_member<optional_member::eigenvalues, TensorField, Node_index>) {
       const auto g = k.m->eigenvalues(n);
       return FT(g[0] * g[1]);
     } else {
@@ -269,12 +272,7 @@ struct Default_seed_key
 template <class FT>
 void check_shape_cluster_options(const Shape_cluster_options<FT>& o)
 {
-  auto num = [](const FT& x) {
-    std::ostringstream s;
-    s.precision(17);
-    s << CGAL::to_double(x);
-    return s.str();
-  };
+  auto num = [](const FT& x) { return internal::number_to_string(x); };
   for(std::size_t i = 0; i < o.epsilons.size(); ++i) {
     const double e = CGAL::to_double(o.epsilons[i]);
     if(!std::isfinite(e) || !(e > 0))
@@ -296,7 +294,7 @@ void check_shape_cluster_options(const Shape_cluster_options<FT>& o)
   if(o.voronoi_label_slots < 1 || o.voronoi_label_slots > 4)
     throw Invalid_input("shape clusters: Voronoi label slots " + std::to_string(o.voronoi_label_slots) +
                         " must be in 1..4");
-  if(o.radius != Shape_cluster_radius::per_seed && o.radius != Shape_cluster_radius::global)
+  if(o.radius != Shape_cluster_radius::PER_SEED && o.radius != Shape_cluster_radius::GLOBAL)
     throw Invalid_input("shape clusters: unknown radius reading");
 }
 
@@ -491,7 +489,7 @@ private:
       o.label_slots = 1;
       FT e;
       Field f = [&]() {
-        if(!fixed && opt.radius == Shape_cluster_radius::per_seed) {
+        if(!fixed && opt.radius == Shape_cluster_radius::PER_SEED) {
           o.stop_distance = inf;
           Field g = run(o, st);
           e = opt.fraction * largest(g);
@@ -597,19 +595,19 @@ level to `label_map`: the one-shot form of `Shape_cluster_segmentation`.
 \param np an optional sequence of named parameters among the ones listed below
 
 \cgalNamedParamsBegin
-  \cgalParamNBegin{threshold_distance}
-    \cgalParamDescription{the radius `epsilon` of one level, or a range of radii
-    `epsilon_0 > epsilon_1 > ...`, one per level}
+  \cgalParamNBegin{cluster_radius}
+    \cgalParamDescription{`Shape_cluster_options::epsilons`: the radius `epsilon` of one level, or a
+    range of radii `epsilon_0 > epsilon_1 > ...`, one per level}
     \cgalParamType{`FT` or a range of `FT`}
-    \cgalParamDefault{the radius given by `algorithm` and `maximum_number` levels}
+    \cgalParamDefault{the radius given by `algorithm` and `number_of_levels` levels}
   \cgalParamNEnd
   \cgalParamNBegin{algorithm}
-    \cgalParamDescription{the reading of the default radius}
+    \cgalParamDescription{`Shape_cluster_options::radius`, the reading of the default radius}
     \cgalParamType{`Shape_cluster_radius`}
-    \cgalParamDefault{`Shape_cluster_radius::per_seed`}
+    \cgalParamDefault{`Shape_cluster_radius::PER_SEED`}
   \cgalParamNEnd
-  \cgalParamNBegin{maximum_number}
-    \cgalParamDescription{the number of levels when no radius is given}
+  \cgalParamNBegin{number_of_levels}
+    \cgalParamDescription{`Shape_cluster_options::number_of_levels`, the number of levels when no radius is given}
     \cgalParamType{`int`}
     \cgalParamDefault{1}
   \cgalParamNEnd
@@ -618,7 +616,7 @@ level to `label_map`: the one-shot form of `Shape_cluster_segmentation`.
     \cgalParamType{a readable property map from `Node_index` to `FT`}
     \cgalParamDefault{`g1 g2` for a metric with `eigenvalues(n)`, else the node order}
   \cgalParamNEnd
-  \cgalParamNBegin{accuracy}
+  \cgalParamNBegin{tolerance}
     \cgalParamDescription{the solver tolerance `Fim_options::tolerance`}
     \cgalParamType{`FT`}
     \cgalParamDefault{1e-12}
@@ -629,21 +627,23 @@ level to `label_map`: the one-shot form of `Shape_cluster_segmentation`.
 \throws Invalid_input as `Shape_cluster_segmentation::segment()`
 */
 template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class Discretization, class TensorField,
-          class LabelMap, class NamedParameters = parameters::Default_named_parameters>
+          class LabelMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Shape_clusters<Discretization>
 segment_into_shape_clusters(const Discretization& d, const TensorField& m, LabelMap label_map,
-                            const NamedParameters& np = parameters::default_values())
+                            const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using parameters::choose_parameter;
-  using parameters::get_parameter;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
   typedef typename Discretization::FT FT;
+  // The named parameters onto the options (the defaults are those of the struct).
+  internal::reject_renamed_parameters<NamedParameters>();
   Shape_cluster_options<FT> o;
-  o.solver.tolerance = choose_parameter(get_parameter(np, internal_np::accuracy), o.solver.tolerance);
-  o.radius = choose_parameter(get_parameter(np, internal_np::algorithm), o.radius);
-  o.number_of_levels = choose_parameter(get_parameter(np, internal_np::maximum_number), o.number_of_levels);
-  const auto eps = get_parameter(np, internal_np::threshold_distance);
+  o.solver.tolerance = choose_parameter(get_parameter(np, internal::np_tags::tolerance), o.solver.tolerance);
+  o.radius = choose_parameter(get_parameter(np, CGAL::internal_np::algorithm), o.radius);
+  o.number_of_levels = choose_parameter(get_parameter(np, internal::np_tags::number_of_levels), o.number_of_levels);
+  const auto eps = get_parameter(np, internal::np_tags::cluster_radius);
   typedef std::decay_t<decltype(eps)> Eps;
-  if constexpr(std::is_same<Eps, internal_np::Param_not_found>::value) {
+  if constexpr(std::is_same<Eps, CGAL::internal_np::Param_not_found>::value) {
     // default radius
   } else if constexpr(std::is_arithmetic<Eps>::value || std::is_convertible<Eps, FT>::value) {
     o.epsilons.push_back(FT(eps));
@@ -651,9 +651,9 @@ segment_into_shape_clusters(const Discretization& d, const TensorField& m, Label
     for(const auto& e : eps) o.epsilons.push_back(FT(e));
   }
   Shape_cluster_segmentation<Discretization, TensorField, ConcurrencyTag> seg(d, m);
-  const auto key = get_parameter(np, internal_np::scalar_map);
+  const auto key = get_parameter(np, CGAL::internal_np::scalar_map);
   Shape_clusters<Discretization> res = [&] {
-    if constexpr(std::is_same<std::decay_t<decltype(key)>, internal_np::Param_not_found>::value) return seg.segment(o);
+    if constexpr(std::is_same<std::decay_t<decltype(key)>, CGAL::internal_np::Param_not_found>::value) return seg.segment(o);
     else return seg.segment(key, o);
   }();
   res.copy_labels(res.number_of_levels() - 1, label_map);

@@ -11,16 +11,16 @@
 #include <CGAL/Anisotropic_geodesic/Local_update/Hopf_lax_update.h>
 #include <CGAL/Anisotropic_geodesic/Solver/Fim_options.h>
 #include <CGAL/Anisotropic_geodesic/Solver/internal/second_order_passes.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 #include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
+#include <CGAL/Anisotropic_geodesic/internal/optional_members.h>
+#include <CGAL/Anisotropic_geodesic/internal/parallel_for.h>
 
 #include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
 #include <CGAL/tags.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 #endif
 
@@ -116,9 +116,7 @@ public:
   void add_source_node(Node_index n, int label = 0)
   {
     if(!d_->is_node(n)) {
-      std::ostringstream s;
-      s << "source node " << n << " is not a node of the discretization";
-      throw Invalid_input(s.str());
+      throw Invalid_input(internal::error_message("source node ", n, " is not a node of the discretization"));
     }
     check_label(label);
     sources_.push_back(Source{true, n, Coordinates::Zero(), label});
@@ -183,59 +181,44 @@ private:
       return Local_update(d, m, s);
   }
 
-  // The tensor field's default front width, if it has one (the concept does not require it).
-  template <class F, class = void>
-  struct Default_front_width
+  // The optional members of the concepts (see internal/optional_members.h): the tensor field's
+  // default front width, the discretization's default passes per block visit, the update's lists
+  // of dependents (adaptive stencils, which are not symmetric) and its second-order mode.
+  static double default_front_width()
   {
-    static double value() { return std::numeric_limits<double>::infinity(); }
-  };
-  template <class F>
-  struct Default_front_width<F, std::void_t<decltype(F::default_front_width)>>
+    if constexpr(internal::has_member<internal::optional_member::default_front_width, TensorField>)
+      return double(TensorField::default_front_width);
+    else
+      return std::numeric_limits<double>::infinity();
+  }
+  static int default_block_sweeps()
   {
-    static double value() { return double(F::default_front_width); }
-  };
-
-  // The discretization's default number of passes per block visit, if it has one (the concept
-  // does not require it).
-  template <class G, class = void>
-  struct Default_block_sweeps
-  {
-    static int value() { return 1; }
-  };
-  template <class G>
-  struct Default_block_sweeps<G, std::void_t<decltype(G::default_block_sweeps)>>
-  {
-    static int value() { return int(G::default_block_sweeps); }
-  };
-
-  // Whether the local update may list the nodes that read a node itself (`lists_dependents()`,
-  // `for_each_dependent()`: adaptive stencils, which are not symmetric), and whether it has a
-  // second-order mode (`second_order_update()`). The concept requires neither.
-  template <class U, class = void>
-  struct Has_dependents : std::false_type {};
-  template <class U>
-  struct Has_dependents<U, std::void_t<decltype(std::declval<const U&>().lists_dependents())>> : std::true_type {};
-  template <class U, class = void>
-  struct Has_second_order : std::false_type {};
-  template <class U>
-  struct Has_second_order<U, std::void_t<decltype(std::declval<const U&>().second_order_update())>> : std::true_type {};
+    if constexpr(internal::has_member<internal::optional_member::default_block_sweeps, Discretization>)
+      return int(Discretization::default_block_sweeps);
+    else
+      return 1;
+  }
+  static constexpr bool update_has_dependents =
+      internal::has_member<internal::optional_member::lists_dependents, Local_update>;
+  static constexpr bool update_has_second_order_mode =
+      internal::has_member<internal::optional_member::second_order_update, Local_update>;
 
   bool update_lists_dependents() const
   {
-    if constexpr(Has_dependents<Local_update>::value) return update_.lists_dependents();
+    if constexpr(update_has_dependents) return update_.lists_dependents();
     else return false;
   }
 
   bool update_has_second_order() const
   {
-    if constexpr(Has_second_order<Local_update>::value) return update_.second_order_update() != nullptr;
+    if constexpr(update_has_second_order_mode) return update_.second_order_update() != nullptr;
     else return false;
   }
 
   // The front window of `Fim_options::front_width`, in distance units.
   FT front_window(const Fim_options<FT>& o) const
   {
-    const FT w = o.front_width < FT(0) ? FT(Default_front_width<TensorField>::value()) : o.front_width;
+    const FT w = o.front_width < FT(0) ? FT(default_front_width()) : o.front_width;
     return w < std::numeric_limits<FT>::infinity() ? w * FT(update_.max_step_cost()) : w;
   }
 
@@ -253,15 +236,7 @@ private:
       throw Invalid_input("source label " + std::to_string(label) + " is negative");
   }
 
-  static std::string point_to_string(const Coordinates& p)
-  {
-    std::ostringstream s;
-    s.precision(17);
-    s << "(";
-    for(int a = 0; a < Coordinates::RowsAtCompileTime; ++a) s << (a ? ", " : "") << CGAL::to_double(p[a]);
-    s << ")";
-    return s.str();
-  }
+  static std::string point_to_string(const Coordinates& p) { return internal::point_to_string(p); }
 
   void check_options(const Fim_options<FT>& o) const
   {
@@ -399,7 +374,7 @@ private:
       // Without a window further passes run ahead of the front (torus, curvature metric, 1000^2:
       // 3.8 updates per node with one pass, 18 with two).
       sweeps = opt.max_block_sweeps > 0 ? opt.max_block_sweeps
-                                        : (window < inf ? Default_block_sweeps<Discretization>::value() : 1);
+                                        : (window < inf ? default_block_sweeps() : 1);
       slots = d.number_of_slots();
       nblocks = d.number_of_blocks();
       single = (K == 1 && labels.size() == 1);
@@ -665,14 +640,14 @@ private:
     template <class F>
     void for_each_dependent(Node_index n, const F& f) const
     {
-      if constexpr(Has_dependents<Local_update>::value) up.for_each_dependent(n, f);
+      if constexpr(update_has_dependents) up.for_each_dependent(n, f);
       else { (void)n; (void)f; }
     }
 
     // Order 2: passes of the second-order update after the first-order solve.
     void refine_second_order()
     {
-      if constexpr(Has_second_order<Local_update>::value) {
+      if constexpr(update_has_second_order_mode) {
         std::vector<internal::Factoring_source<FT, Coordinates>> sources;
         if(opt.source_factoring)
           for(const Source& s : fim.sources_) {
@@ -942,17 +917,7 @@ private:
     template <class F>
     void for_each_index(std::size_t n, const F& f)
     {
-#ifdef CGAL_LINKED_WITH_TBB
-      if constexpr(parallel) {
-        if(n > 1) {
-          tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-            for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
-          });
-          return;
-        }
-      }
-#endif
-      for(std::size_t i = 0; i < n; ++i) f(i);
+      internal::parallel_for<ConcurrencyTag>(n, f);
     }
 
     void iterate_impl()

@@ -102,12 +102,9 @@ struct Fim_options
   /// More passes need fewer iterations but may update nodes ahead of the front more often. A
   /// negative value (the default) takes, when the solve has a front window (`front_width` finite,
   /// one label slot), the discretization's `default_block_sweeps` if it has one, and otherwise 1;
-  /// zero is an error. `Regular_grid` has 2 in 2D and 1 in 3D. Measured on 2 cores
-  /// (`bench_parametric`, curvature metric, width 1): on 2D grids the second, backward pass halves
-  /// the iterations (face-like surface, 100^2: 122 to 60) and takes 5 to 10% off the solve at
-  /// 100^2 and 1000^2. Without a window it runs ahead of the front (torus, 1000^2: 3.8 updates per
-  /// node with one pass, 18 with two); on the 3D band of the brain it raises the updates per node
-  /// from 4.7 to 7.7, and on meshes from 4.0 to 11.
+  /// zero is an error. `Regular_grid` has 2 in 2D and 1 in 3D: on 2D grids the second, backward
+  /// pass halves the iterations; without a window, in 3D and on meshes it runs ahead of the front
+  /// (the manual's section Performance has the measurements).
   int max_block_sweeps = -1;
   /// How far ahead of the front nodes may converge, in units of the local update's
   /// `max_step_cost()`: an active node whose value exceeds the smallest value of an active node by
@@ -118,20 +115,16 @@ struct Fim_options
   /// updates. The result does not depend on it beyond the tolerance: the order of the updates
   /// changes, not their fixed point.
   ///
-  /// Measured on 2 cores with 1000^2 nodes (`bench_parametric`): on the parametric surfaces'
-  /// metrics a width of 1 halves the updates per node and takes 30 to 40% off the solve (torus,
-  /// curvature metric: 3.76 to 1.69 updates per node, 0.55 to 0.31 s; also the face-like surface,
-  /// the difference-curvature and the isotropic metric). It does not pay for a constant tensor
-  /// (the plane at speed ratio 10: 2.9 to 3.5 updates per node), for a tensor that turns fast
-  /// (the swirl of the tests), nor on 3D bands (the sphere: 3.4 to 3.8 with a width of 2), where the
-  /// plain method's front is already tight. Infinity is the plain Fast Iterative Method. A
+  /// On the parametric surfaces' metrics a width of 1 halves the updates per node; it does not pay
+  /// for a constant tensor, for a tensor that turns fast, nor on 3D bands, where the plain
+  /// method's front is already tight (the manual's section Performance has the measurements).
+  /// Infinity is the plain Fast Iterative Method. A
   /// negative value (the default) takes the tensor field's `default_front_width` if it has one
   /// (1 for the parametric surfaces' metrics `Curvature_tensor_metric`,
   /// `Difference_curvature_tensor_metric` and `Isotropic_surface_metric`), else infinity. NaN is
   /// an error. With more than one label slot (`label_slots`) the width is not used: a node's slots
   /// follow the fronts of different labels, and a window on its smallest value would hold back
-  /// the others (on the Voronoi solve of a torus segmentation, with 4 slots: 456,504 iterations
-  /// instead of 264).
+  /// the others (the solve would take far more iterations).
   FT front_width = FT(-1);
   /*!
   The order of the scheme, 1 (the default) or 2. Order 2 needs the Selling stencil

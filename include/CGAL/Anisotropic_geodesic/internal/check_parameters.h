@@ -6,8 +6,9 @@
 #ifndef CGAL_ANISOTROPIC_GEODESIC_INTERNAL_CHECK_PARAMETERS_H
 #define CGAL_ANISOTROPIC_GEODESIC_INTERNAL_CHECK_PARAMETERS_H
 
-// Validation of the scalar parameters of the domain models (surfaces and oracles): one wording for
-// every message, `<class>: <name> = <value> ...`, so that users and tests see the same text.
+// The text of the package's error messages, and the validation of the scalar parameters of the
+// domain models (surfaces and oracles): one wording for every message, `<who>: <name> = <value>
+// ...`, so that users and tests see the same text.
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 
@@ -21,12 +22,45 @@ namespace CGAL {
 namespace Anisotropic_geodesic {
 namespace internal {
 
+// The message of an `Invalid_input`: the arguments written in order to a stream with its default
+// settings (numbers with 6 significant digits).
+template <class... Args>
+std::string error_message(const Args&... args)
+{
+  std::ostringstream s;
+  (s << ... << args);
+  return s.str();
+}
+
+// The same with 17 significant digits, for values the user must be able to recognise or give back.
+template <class... Args>
+std::string precise_error_message(const Args&... args)
+{
+  std::ostringstream s;
+  s.precision(17);
+  (s << ... << args);
+  return s.str();
+}
+
 template <class FT>
 std::string number_to_string(const FT& x)
 {
   std::ostringstream s;
   s.precision(17);
   s << CGAL::to_double(x);
+  return s.str();
+}
+
+// A point (an Eigen vector) in messages: "(x, y[, z])", with all 17 digits so that it can be
+// given back.
+template <class Point>
+std::string point_to_string(const Point& p)
+{
+  std::ostringstream s;
+  s.precision(17);
+  s << "(";
+  for(int a = 0; a < int(p.size()); ++a) s << (a ? ", " : "") << CGAL::to_double(p[a]);
+  s << ")";
   return s.str();
 }
 

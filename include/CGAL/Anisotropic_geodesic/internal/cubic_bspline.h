@@ -9,10 +9,7 @@
 // Details of Bspline_volume_oracle: the 1D cubic B-spline weights, the interpolating prefilter
 // and the Gaussian pre-smoothing, on strided lines of a 3D array. Not part of the public API.
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
+#include <CGAL/Anisotropic_geodesic/internal/parallel_for.h>
 
 #include <CGAL/assertions.h>
 
@@ -179,10 +176,11 @@ inline void convolve_lines(double* c, std::size_t n, const std::vector<double>& 
 // buf[k * Batch_lines + l]; a short batch is padded with zero lines), processed there and copied
 // back, which changes no value. `tmp` holds `scratch_per_line * Batch_lines` doubles. Along y and z
 // a batch is 8 adjacent lines (one cache line of each sample); along x, 8 lines of consecutive y.
-// With TBB the slices are processed in parallel (the lines are independent: same result).
+// With a parallel `ConcurrencyTag` the slices are processed on TBB threads (the lines are
+// independent: same result).
 constexpr int Batch_lines = 8;
 
-template <class LinesOp>
+template <class ConcurrencyTag, class LinesOp>
 void for_each_line(double* a, const std::size_t dims[3], const std::size_t stride[3], int axis,
                    std::size_t scratch_per_line, LinesOp lines_op)
 {
@@ -204,12 +202,7 @@ void for_each_line(double* a, const std::size_t dims[3], const std::size_t strid
           for(std::size_t l = 0; l < nb; ++l) base[l * lstep + k * sstep] = buf[k * B + l];
       }
   };
-#ifdef CGAL_LINKED_WITH_TBB
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, dims[v]),
-                    [&](const tbb::blocked_range<std::size_t>& r) { slices(r.begin(), r.end()); });
-#else
-  slices(0, dims[v]);
-#endif
+  parallel_for<ConcurrencyTag>(dims[v], [&](std::size_t q) { slices(q, q + 1); });
 }
 
 } // namespace internal

@@ -15,6 +15,7 @@
 #include <CGAL/Anisotropic_geodesic/Path/Path_result.h>
 #include <CGAL/Anisotropic_geodesic/Path/internal/path_point_to_string.h>
 #include <CGAL/Anisotropic_geodesic/Path/internal/path_tracer_skeleton.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
 #include <CGAL/Polygon_mesh_processing/locate.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -81,10 +82,8 @@ public:
     : f_(field), d_(field.discretization()), tm_(d_.mesh()), m_(metric), o_(o)
   {
     if(!(std::isfinite(CGAL::to_double(o.step_fraction)) && o.step_fraction > FT(0))) {
-      std::ostringstream s;
-      s << "trace_anisotropic_geodesic_path_on_mesh: accuracy (the step, as a fraction of the longest edge) is "
-        << CGAL::to_double(o.step_fraction) << "; it must be finite and positive";
-      throw Invalid_input(s.str());
+      throw Invalid_input(internal::error_message("trace_anisotropic_geodesic_path_on_mesh: path_step (the step, as a fraction of the longest edge) is ",
+                              CGAL::to_double(o.step_fraction), "; it must be finite and positive"));
     }
   }
 

@@ -6,9 +6,8 @@
 #ifndef CGAL_ANISOTROPIC_GEODESIC_PATH_INTERNAL_PATH_POINT_TO_STRING_H
 #define CGAL_ANISOTROPIC_GEODESIC_PATH_INTERNAL_PATH_POINT_TO_STRING_H
 
-#include <CGAL/number_utils.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
-#include <sstream>
 #include <string>
 
 namespace CGAL {
@@ -16,16 +15,11 @@ namespace Anisotropic_geodesic {
 namespace internal {
 
 // A point of a path in error messages and `Path_result::reason`: all 17 digits, so that the
-// point can be given back to the tracer.
+// point can be given back to the tracer (`point_to_string()`).
 template <class Coordinates>
 std::string path_point_to_string(const Coordinates& p)
 {
-  std::ostringstream s;
-  s.precision(17);
-  s << "(";
-  for(int a = 0; a < Coordinates::RowsAtCompileTime; ++a) s << (a ? ", " : "") << CGAL::to_double(p[a]);
-  s << ")";
-  return s.str();
+  return point_to_string(p);
 }
 
 } // namespace internal
