@@ -220,7 +220,7 @@ Json match_shapes(const std::string& a, const std::vector<std::string>& bs, int 
   Json files = {"summary.json"};
   for(std::size_t i = 1; i < shapes.size(); ++i) {
     matchings.push_back(AG::match_shape_clusters(shapes[0].clusters, shapes[i].clusters,
-                                                 CGAL::parameters::threshold_distance(max_distance)));
+                                                 CGAL::Anisotropic_geodesic::parameters::maximum_distance(max_distance)));
     const auto& m = matchings.back();
     Json pairs = Json::array();
     for(const auto& pr : m.pairs)

@@ -7,6 +7,7 @@
 #define CGAL_ANISOTROPIC_GEODESIC_SIGNATURE_MATCH_SHAPE_CLUSTERS_H
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
+#include <CGAL/Anisotropic_geodesic/Named_parameters.h>
 #include <CGAL/Anisotropic_geodesic/Resource_limits.h>
 #include <CGAL/Anisotropic_geodesic/Signature/internal/min_cost_assignment.h>
 #include <CGAL/Anisotropic_geodesic/Signature/shape_cluster_signature.h>
@@ -123,7 +124,7 @@ threshold every cluster of the first list gets a private "unmatched" column of c
 \param b the signatures of the second shape
 \param np an optional sequence of named parameters among the ones listed below
 \cgalNamedParamsBegin
-  \cgalParamNBegin{threshold_distance}
+  \cgalParamNBegin{maximum_distance}
     \cgalParamDescription{the maximum distance `D` of a matched pair}
     \cgalParamType{`FT`}
     \cgalParamDefault{none: the `min(n, m)` pairs of the optimal assignment}
@@ -140,7 +141,7 @@ Shape_cluster_matching<FT> match_shape_clusters(const std::vector<Shape_cluster_
                                                 const NamedParameters& np = parameters::default_values())
 {
   using parameters::get_parameter;
-  const auto threshold = get_parameter(np, internal_np::threshold_distance);
+  const auto threshold = get_parameter(np, internal::np_tags::maximum_distance);
   constexpr bool partial = !std::is_same<std::decay_t<decltype(threshold)>, internal_np::Param_not_found>::value;
   double D = 1;
   if constexpr(partial) {
