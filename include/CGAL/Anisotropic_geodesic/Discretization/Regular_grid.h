@@ -642,7 +642,7 @@ private:
       nbricks_[a] = (sizes_[a] + block_side - 1) >> block_bits;
       total_bricks *= std::size_t(nbricks_[a]);
     }
-    check_resources(Has_brick_filter<Keep>::value);
+    check_resources(internal::has_member<internal::optional_member::may_keep_brick, Keep, Grid_index>);
     directory_.assign(total_bricks, -1);
     brick_origin_.clear();
     full_.clear();
