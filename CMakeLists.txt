@@ -130,7 +130,11 @@ if(AG_BUILD_TESTS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/test/Anisotropic_geode
 endif()
 
 # The fuzz harnesses' short run (fuzz/run_fuzzers.sh, with clang when installed).
-if(AG_BUILD_TESTS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt")
+# Off by default: building the five ASan harnesses with clang takes minutes that the default
+# test run (CI: under 20 minutes on 2 cores) does not have; AG_WITH_FUZZ=1 scripts/install_dependencies.sh
+# installs clang.
+option(AG_FUZZ_SMOKE "Add CTest's fuzz_smoke (fuzz/run_fuzzers.sh 4: every harness for 4 s, needs clang)" OFF)
+if(AG_BUILD_TESTS AND AG_FUZZ_SMOKE AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt")
   add_subdirectory(fuzz)
 endif()
 

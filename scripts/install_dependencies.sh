@@ -9,8 +9,12 @@ PACKAGES=(
   libcgal-dev libeigen3-dev libboost-dev libboost-program-options-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev cimg-dev libpng-dev zlib1g-dev libnifti-dev
-  clang libclang-rt-14-dev   # the libFuzzer harnesses of fuzz/ (CTest's fuzz_smoke)
 )
+# AG_WITH_FUZZ=1: also clang and its runtimes, for the libFuzzer harnesses of fuzz/
+# (fuzz/run_fuzzers.sh, CTest's fuzz_smoke when configured with -DAG_FUZZ_SMOKE=ON).
+if [[ "${AG_WITH_FUZZ:-0}" == 1 ]]; then
+  PACKAGES+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do
