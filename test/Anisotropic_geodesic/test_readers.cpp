@@ -257,6 +257,17 @@ TEST(Volume_reader, truncated_files_and_streams_are_errors)
   write_file("an.hdr", hdr);
   write_file("an.img", std::string(40, '\0'));
   AG_EXPECT_INVALID(AG::IO::read_volume_image<double>(scratch("an.hdr")), "an.img holds 40 bytes");
+  // Found by fuzz_volume_reader: orient = -121 overflowed CGAL 5.5's 2-character buffer for it.
+  std::string bad_orient = hdr;
+  bad_orient[252] = char(0x87);
+  write_file("orient.hdr", bad_orient);
+  write_file("orient.img", std::string(96, '\0'));
+  AG_EXPECT_INVALID(AG::IO::read_volume_image<double>(scratch("orient.hdr")), "the Analyze header field orient = -121");
+  std::string unterminated = hdr;
+  std::fill(unterminated.begin() + 148, unterminated.end(), 'x');
+  write_file("text.hdr", unterminated);
+  write_file("text.img", std::string(96, '\0'));
+  AG_EXPECT_INVALID(AG::IO::read_volume_image<double>(scratch("text.hdr")), "not terminated by a NUL byte");
   write_file("short.hdr", hdr.substr(0, 100));
   AG_EXPECT_INVALID(AG::IO::read_volume_image<double>(scratch("short.hdr")), "fewer than the 348 of its format");
 }

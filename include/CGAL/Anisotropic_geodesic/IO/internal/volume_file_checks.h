@@ -21,6 +21,7 @@
 #include <zlib.h>
 #endif
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -196,6 +197,14 @@ inline void check_analyze_files(const std::string& path)
     if(swap) v = std::uint16_t((v >> 8) | (v << 8));
     return double(std::int16_t(v));
   };
+  // CGAL 5.5's Analyze reader copies the history fields with sprintf into buffers sized for them:
+  // `orient` gets 2 characters (a value of -121 overflowed the heap, found by fuzz_volume_reader),
+  // and the strings are read with strlen (a header without a NUL after them is read past its end).
+  if(std::find(h.begin() + 303, h.begin() + 348, static_cast<unsigned char>(0)) == h.begin() + 348)
+    volume_file_error(path, "the Analyze header's text fields (descrip ... exp_time) are not terminated by a NUL byte");
+  const int orient = static_cast<signed char>(h[252]);
+  if(orient < -9 || orient > 99)
+    volume_file_error(path, "the Analyze header field orient = " + std::to_string(orient) + " is not an orientation (0 to 5)");
   std::array<double, 4> dims{{i16(42), i16(44), i16(46), 1}};
   const double ndim = i16(40);
   if(ndim >= 4 && i16(48) > 1) dims[3] = i16(48);
