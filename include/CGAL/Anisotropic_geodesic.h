@@ -16,6 +16,7 @@
 #include <CGAL/Anisotropic_geodesic/Anisotropic_geodesic_traits.h>
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Resource_limits.h>
+#include <CGAL/Anisotropic_geodesic/Named_parameters.h>
 
 // Domain: parametric and implicit surfaces, volume images
 #include <CGAL/Anisotropic_geodesic/Domain/Parametric_surface_jet.h>

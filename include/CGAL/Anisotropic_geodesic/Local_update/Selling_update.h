@@ -12,6 +12,7 @@
 #include <CGAL/Anisotropic_geodesic/Local_update/internal/eulerian_quadratic.h>
 #include <CGAL/Anisotropic_geodesic/Local_update/internal/selling_decomposition.h>
 #include <CGAL/Anisotropic_geodesic/internal/large_arrays.h>
+#include <CGAL/Anisotropic_geodesic/internal/optional_members.h>
 #include <CGAL/Anisotropic_geodesic/internal/parallel_for.h>
 #include <CGAL/Anisotropic_geodesic/internal/symmetric_tensor.h>
 
@@ -31,15 +32,6 @@
 
 namespace CGAL {
 namespace Anisotropic_geodesic {
-
-/// \cond SKIP_IN_MANUAL
-namespace internal {
-template <class F, class = void>
-struct Selling_constant_field : std::false_type {};
-template <class F>
-struct Selling_constant_field<F, std::enable_if_t<F::is_constant>> : std::true_type {};
-} // namespace internal
-/// \endcond
 
 /*!
 \ingroup PkgAnisotropicGeodesicSolver
@@ -130,8 +122,8 @@ public:
   {
     if(!s.adaptive)
       throw Invalid_input("Selling_update: the stencil '" + s.name + "' is not the Selling stencil (selling_stencil())");
-    uniform_ = internal::Selling_constant_field<TensorField>::value && !g.has_poles();
-    if(internal::Selling_constant_field<TensorField>::value) {
+    uniform_ = internal::is_constant_tensor_field<TensorField> && !g.has_poles();
+    if(internal::is_constant_tensor_field<TensorField>) {
       Node_data nd;
       prepare(nd, m(Node_index(0), g.origin()), [] { return std::string("every node (constant field)"); });
       if(uniform_) {
@@ -249,6 +241,15 @@ public:
   int gather_second(Node_index n, Node_index* out) const
   {
     const Node_data& nd = data(n);
+    if(uniform_ && 2 * radius_ < Discretization::block_side / 2 && !grid_->needs_wrapping(Discretization::block_of(n)) &&
+       interior(n, 2 * radius_)) {
+      const bool full = grid_->is_full_block(Discretization::block_of(n));
+      for(int i = 0; i < 2 * nd.count; ++i) {
+        const Node_index id = Node_index(std::ptrdiff_t(n) + 2 * delta_[i]);
+        out[i] = full || grid_->is_node(id) ? id : Discretization::null_node;
+      }
+      return 2 * nd.count;
+    }
     for(int i = 0; i < 2 * nd.count; ++i) {
       std::array<int, D> o = vertex_offset(nd, i);
       for(int a = 0; a < D; ++a) o[a] *= 2;
@@ -401,7 +402,8 @@ private:
   {
     const Discretization& g = *grid_;
     const std::size_t nblocks = g.number_of_blocks();
-    std::vector<std::uint32_t> first_record(nblocks + 1, 0);
+    std::vector<std::uint32_t> first_record;
+    first_record.assign(nblocks + 1, 0);
     for(std::size_t b = 0; b < nblocks; ++b) {
       std::uint32_t count = 0;
       for(std::size_t l = 0; l < Discretization::block_size; ++l)
@@ -412,7 +414,9 @@ private:
     internal::resize_large(record_of_, g.number_of_slots());
     internal::resize_large(data_, nrec);
     internal::resize_large(ids_, nrec * max_vertices);
-    std::vector<double> block_step(nblocks, 0.0);
+    // (Filled with assign(): the sized constructor here draws a false -Wfree-nonheap-object from GCC 12.)
+    std::vector<double> block_step;
+    block_step.assign(nblocks, 0.0);
     // The exception of the smallest block that throws, whatever the threads.
     internal::parallel_for<ConcurrencyTag>(nblocks, [&](std::size_t b) {
       std::uint32_t r = first_record[b];
@@ -459,11 +463,12 @@ private:
   }
 
   // Whether every vertex of n stays in n's block (the slot arithmetic of `delta_` holds).
-  bool interior(Node_index n) const
+  bool interior(Node_index n) const { return interior(n, radius_); }
+  bool interior(Node_index n, int radius) const
   {
     const auto li = Discretization::local_index(n);
     for(int a = 0; a < D; ++a)
-      if(li[a] < radius_ || li[a] >= Discretization::block_side - radius_) return false;
+      if(li[a] < radius || li[a] >= Discretization::block_side - radius) return false;
     return true;
   }
 

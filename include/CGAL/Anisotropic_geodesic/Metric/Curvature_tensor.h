@@ -8,6 +8,7 @@
 
 #include <CGAL/Anisotropic_geodesic/Errors.h>
 #include <CGAL/Anisotropic_geodesic/Geometry/Parametric_geometry.h>
+#include <CGAL/Anisotropic_geodesic/internal/check_parameters.h>
 
 #include <CGAL/number_utils.h>
 
@@ -27,16 +28,12 @@ void check_curvature_metric_parameters(const FT& delta, const FT& exponent)
   const double d = CGAL::to_double(delta), p = CGAL::to_double(exponent);
   // `!(d > 0)` rejects NaN too.
   if(!std::isfinite(d) || !(d > 0)) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "curvature metric: delta = " << d << " must be finite and positive (it bounds the speed 1/(delta + |k|))";
-    throw Invalid_input(s.str());
+    throw Invalid_input(internal::precise_error_message("curvature metric: delta = ", d,
+        " must be finite and positive (it bounds the speed 1/(delta + |k|))"));
   }
   if(!std::isfinite(p) || !(p > 0)) {
-    std::ostringstream s;
-    s.precision(17);
-    s << "curvature metric: exponent p = " << p << " must be finite and positive";
-    throw Invalid_input(s.str());
+    throw Invalid_input(internal::precise_error_message("curvature metric: exponent p = ", p,
+        " must be finite and positive"));
   }
 }
 
@@ -244,6 +241,16 @@ public:
     // (p = 1 uses the eigenvector-free form: no principal directions needed)
     return curvature_parameter_tensor(
         internal::parametric_geometry<Traits>(s_.jet(uv[0], uv[1]), uv[0], uv[1], 1e-8, p_ != FT(1)), delta_, p_);
+  }
+
+  /// The Gaussian curvature `K = k1 k2` at parameter point `uv`, from the exact jet: the optional
+  /// `TensorField` member by which `Shape_cluster_segmentation::segment()` orders the seeds by
+  /// `|K|` (the paper's order for MC, section 5.1). Constant time.
+  /// \throws Invalid_input naming `(u, v)` where `G` is singular.
+  template <class Node_index>
+  FT gaussian_curvature(Node_index /* n */, const Coordinates& uv) const
+  {
+    return compute_parametric_geometry(s_, uv[0], uv[1]).gaussian_curvature;
   }
 
   /// The tangent-plane tensor `M3 = J M_uv J^T` at parameter point `uv` (for output and for the
