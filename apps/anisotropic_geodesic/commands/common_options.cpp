@@ -14,8 +14,12 @@ po::options_description solver_options()
 {
   po::options_description d("Solver");
   d.add_options()
-    ("stencil", po::value<std::string>(), "local-update stencil: 4, 8 or 16 in 2D; 6 or 26 in 3D "
-                                          "(default: the library's, 16 in 2D and 26 in 3D)")
+    ("stencil", po::value<std::string>(), "local-update stencil: 4, 8 or 16 in 2D; 6 or 26 in 3D; selling "
+                                          "(adaptive, both) (default: the library's, 16 in 2D and 26 in 3D; "
+                                          "selling with --order 2)")
+    ("order", po::value<std::string>(), "order of the scheme, 1 or 2 (default 1); 2 needs --stencil selling "
+                                        "(chosen when --stencil is not given)")
+    ("factoring", po::value<std::string>(), "source factoring of order 2, on or off (default on)")
     ("threads", po::value<std::string>(), "threads, 0 for every core (default 0); the result does not depend on it")
     ("tolerance", po::value<std::string>(), "convergence tolerance of the FIM, in distance units (default 1e-12)")
     ("stop-distance", po::value<std::string>(), "leave nodes farther than this unreached (default: no limit)")
@@ -44,11 +48,24 @@ Solver_settings read_solver_settings(const po::variables_map& vm, int dimension)
   Solver_settings s;
   if(vm.count("stencil")) {
     s.stencil = vm["stencil"].as<std::string>();
-    const bool known = dimension == 2 ? (s.stencil == "4" || s.stencil == "8" || s.stencil == "16")
-                                      : (s.stencil == "6" || s.stencil == "26");
+    const bool known = s.stencil == "selling" || (dimension == 2 ? (s.stencil == "4" || s.stencil == "8" || s.stencil == "16")
+                                                                 : (s.stencil == "6" || s.stencil == "26"));
     if(!known)
-      throw Usage_error(bad_argument("stencil", s.stencil, dimension == 2 ? "a 2D grid takes the stencil 4, 8 or 16"
-                                                                          : "a 3D grid takes the stencil 6 or 26"));
+      throw Usage_error(bad_argument("stencil", s.stencil, dimension == 2 ? "a 2D grid takes the stencil 4, 8, 16 or selling"
+                                                                          : "a 3D grid takes the stencil 6, 26 or selling"));
+  }
+  if(vm.count("order")) {
+    const std::string text = vm["order"].as<std::string>();
+    if(text != "1" && text != "2") throw Usage_error(bad_argument("order", text, "must be 1 or 2"));
+    s.order = text == "2" ? 2 : 1;
+    if(s.order == 2 && s.stencil.empty()) s.stencil = "selling";
+    if(s.order == 2 && s.stencil != "selling")
+      throw Usage_error(bad_argument("order", text, "order 2 needs --stencil selling, not " + s.stencil));
+  }
+  if(vm.count("factoring")) {
+    const std::string text = vm["factoring"].as<std::string>();
+    if(text != "on" && text != "off") throw Usage_error(bad_argument("factoring", text, "must be on or off"));
+    s.factoring = text == "on";
   }
   if(vm.count("threads")) s.threads = parse_count("threads", vm["threads"].as<std::string>());
   s.tolerance = optional_number(vm, "tolerance", false);

@@ -442,6 +442,8 @@ private:
 Json run_mesh_problem(const Mesh_problem& p, const Output_target& out, const std::string& subcommand)
 {
   if(p.seeds.empty()) throw Usage_error("missing --seed: give at least one seed, a vertex v:I or a point x,y,z");
+  if(p.solver.order != 1)
+    throw Usage_error(bad_argument("order", std::to_string(p.solver.order), "order 2 is for grids (a mesh has first order only)"));
   if(!p.solver.stencil.empty())
     throw Usage_error(bad_argument("stencil", p.solver.stencil, "a mesh has no stencil choice (the 1-ring of each vertex)"));
   Mesh_adapter a(p);

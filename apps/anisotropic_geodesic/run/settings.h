@@ -17,8 +17,12 @@ namespace ag_cli {
 /// Settings of the Fast Iterative Method; unset ones keep the library's defaults.
 struct Solver_settings
 {
-  /// Stencil name ("4", "8", "16", "6", "26"); empty: the library's default stencil.
+  /// Stencil name ("4", "8", "16", "6", "26", "selling"); empty: the library's default stencil.
   std::string stencil;
+  /// Order of the scheme (`Fim_options::order`): 1 or 2 (2 with the Selling stencil).
+  int order = 1;
+  /// Source factoring of order 2 (`Fim_options::source_factoring`).
+  bool factoring = true;
   /// Threads; 0 uses every core.
   int threads = 0;
   std::optional<double> tolerance;

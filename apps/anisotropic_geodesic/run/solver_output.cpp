@@ -26,6 +26,8 @@ AG::Fim_options<double> make_options(const Solver_settings& s)
   if(s.stop_distance) o.stop_distance = *s.stop_distance;
   if(s.initialization_radius) o.initialization_radius = *s.initialization_radius;
   o.number_of_threads = s.threads;
+  o.order = s.order;
+  o.source_factoring = s.factoring;
   if(s.verbose) {
     // At most a few lines a second: long runs show they progress without flooding stderr.
     auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
@@ -56,7 +58,10 @@ Json solver_json(const AG::Fim_statistics& st, const std::string& stencil, const
           {"label_slots", st.label_slots},
           {"tolerance", o.tolerance},
           {"stop_distance", null_if_not_finite(o.stop_distance)},
-          {"initialization_radius", o.initialization_radius}};
+          {"initialization_radius", o.initialization_radius},
+          {"order", o.order},
+          {"source_factoring", o.source_factoring},
+          {"second_order_passes", st.second_order_passes}};
 }
 
 } // namespace ag_cli

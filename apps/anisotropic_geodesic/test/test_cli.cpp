@@ -55,6 +55,32 @@ TEST(Cli, Distance2dMatchesClosedForm)
   fs::remove_all(out);
 }
 
+// The same case with the Selling stencil: --order 2 picks it, the summary records it, and the
+// second-order solution with source factoring is within 0.1% (measured 0.01%; first order 1%).
+TEST(Cli, SellingOrderTwoMatchesClosedForm)
+{
+  const fs::path out = fresh_dir("d2s");
+  for(const std::string order : {"1", "2"}) {
+    const Cli_run r = run_cli("distance --plane --metric constant:m11=0.775,m12=0.3897114317,m22=0.325 --grid 201x201 "
+                              "--seed 0,0 --probe 0.7,-0.4 --probe 0,1 --order " + order +
+                              (order == "1" ? " --stencil selling" : "") + " --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = read_json(out / "summary.json");
+    EXPECT_EQ(j["solver"]["stencil"].get<std::string>(), "selling");
+    EXPECT_EQ(j["solver"]["order"].get<int>(), order == "1" ? 1 : 2);
+    const double tol = order == "1" ? 0.01 : 0.001;
+    EXPECT_NEAR(j["probes"][0]["distance"].get<double>(), 2.239393672, tol * 2.239393672) << order;
+    EXPECT_NEAR(j["probes"][1]["distance"].get<double>(), 2.783882181, tol * 2.783882181) << order;
+  }
+  // Bad combinations: one line naming the argument.
+  for(const std::string args : {"--order 3", "--order 2 --stencil 16", "--factoring maybe"}) {
+    const Cli_run r = run_cli("distance --plane --grid 11x11 --seed 0,0 " + args + " --out " + out.string());
+    EXPECT_NE(r.status, 0) << args;
+    EXPECT_NE(r.err.find(args.substr(2, args.find(' ') - 2)), std::string::npos) << args << "\n" << r.err;
+  }
+  fs::remove_all(out);
+}
+
 // Rx(20) Rz(30) diag(1, 0.3, 0.1) of reference_cases.json (space_constant_3d):
 // g(0.5, 0.5, 0.5) = 1.330707794.
 TEST(Cli, Distance3dMatchesClosedForm)
