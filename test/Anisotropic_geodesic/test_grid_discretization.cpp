@@ -22,6 +22,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include "test_support.h"
+#include "test_tensors.h"
 
 #include <algorithm>
 #include <array>
@@ -34,6 +35,8 @@
 #include <vector>
 
 namespace {
+
+using ag_test::rotated_2;
 
 namespace AG = CGAL::Anisotropic_geodesic;
 
@@ -54,14 +57,6 @@ using Fim = AG::Fast_iterative_method<Grid, Field, Tag>;
 const double pi = 3.14159265358979323846;
 const double inf = std::numeric_limits<double>::infinity();
 const double nan_value = std::numeric_limits<double>::quiet_NaN();
-
-Mat2 rotated_2(double deg, double l1, double l2)
-{
-  const double t = deg * pi / 180;
-  Mat2 r;
-  r << std::cos(t), -std::sin(t), std::sin(t), std::cos(t);
-  return r * Vec2(l1, l2).asDiagonal() * r.transpose();
-}
 
 // A random SPD matrix with eigenvalues in [lo, hi].
 template <int D>

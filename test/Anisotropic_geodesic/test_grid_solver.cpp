@@ -22,6 +22,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include "test_support.h"
+#include "test_tensors.h"
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -37,6 +38,9 @@
 #endif
 
 namespace {
+
+using ag_test::rotated_2;
+using ag_test::rotated_3;
 
 namespace AG = CGAL::Anisotropic_geodesic;
 
@@ -72,26 +76,6 @@ Eigen::Matrix<double, D, D> json_matrix(const nlohmann::json& j)
 }
 
 // ------------------------------------------------------------------ tensors and closed forms
-
-// R(deg) diag(l1, l2) R(deg)^T
-Mat2 rotated_2(double deg, double l1, double l2)
-{
-  const double t = deg * pi / 180;
-  Mat2 r;
-  r << std::cos(t), -std::sin(t), std::sin(t), std::cos(t);
-  return r * Vec2(l1, l2).asDiagonal() * r.transpose();
-}
-
-// Rx(20 deg) Rz(30 deg) diag(l1, l2, l3) (.)^T, the convention of the JSON's space_constant_3d.
-Mat3 rotated_3(double l1, double l2, double l3)
-{
-  const double a = 20 * pi / 180, b = 30 * pi / 180;
-  Mat3 rx, rz;
-  rx << 1, 0, 0, 0, std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a);
-  rz << std::cos(b), -std::sin(b), 0, std::sin(b), std::cos(b), 0, 0, 0, 1;
-  const Mat3 r = rx * rz;
-  return r * Vec3(l1, l2, l3).asDiagonal() * r.transpose();
-}
 
 // The exact distance of a constant tensor: sqrt(d^T M^-1 d).
 template <int D>
